@@ -7,6 +7,7 @@
 
 #include "cli_util.hpp"
 #include "command_registry.hpp"
+#include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
@@ -97,11 +98,17 @@ void run_command(const RunArgs& a) {
     j["final_tas_mps"] = r.final_tas_mps;
     j["clamped_table_lookups"] = r.clamped_lookups;
     j["wall_time_s"] = r.wall_time_s;
+    if (s.trim) j["trim"] = trim_to_json(*s.trim);
     print_json(j);
   } else {
     std::cout << fmt::format("{}: {} ({}), {} at t = {:.3f} s after {} steps of {} s ({})\n", s.name,
                              s.aircraft->name, std::filesystem::path(s.aircraft_file).filename().string(),
                              step_status_text(r.status), r.end_time_s, r.steps, s.dt, integrator_name(s.integrator));
+    if (s.trim)
+      std::cout << fmt::format("  started from a {} trim: alpha {:.4f} deg, theta {:.4f} deg, throttle {:.4f}, "
+                               "elevator {:.4f} deg\n", trim_kind_name(s.trim->request.kind),
+                               units::to_deg(s.trim->alpha_rad), units::to_deg(s.trim->theta_rad),
+                               s.trim->throttle_frac, units::to_deg(s.trim->elevator_rad));
     std::cout << fmt::format("  final: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s\n",
                              r.final_position.lat * units::kRadToDeg, r.final_position.lon * units::kRadToDeg,
                              r.final_position.alt, r.final_tas_mps);

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "bindings.hpp"
+#include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
@@ -103,6 +104,8 @@ py::dict run_scenario_py(py::handle source, const std::string& out, double durat
   d["final_tas_mps"] = r.final_tas_mps;
   d["clamped_table_lookups"] = r.clamped_lookups;
   d["wall_time_s"] = r.wall_time_s;
+  // The trimmed start in the form `fdmkit run --json` gives it (one JSON writer for both).
+  if (s.trim) d["trim"] = py::module_::import("json").attr("loads")(trim_to_json(*s.trim).dump());
   return d;
 }
 

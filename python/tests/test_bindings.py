@@ -1,4 +1,5 @@
 """The bindings against the command line (same code, same numbers) and their own contracts."""
+import copy
 import json
 
 import numpy as np
@@ -90,9 +91,13 @@ def test_save_and_restore_resume_bit_for_bit(fm):
 
 def test_controls_by_handle_match_the_scenario_file(fm):
     d = fm.read_toml(CRUISE)
-    d["controls"]["throttle_frac"] = 0.9
-    from_file = fm.Simulation(fm.load_scenario(d, base_dir=str(ROOT / "scenarios")))
-    sim = fm.Simulation(CRUISE)
+    del d["trim"]  # untrimmed, so that [controls] is what the flight uses
+    d["initial"]["tas_mps"] = 25.0
+    d["controls"] = {"throttle_frac": 0.68}
+    d9 = copy.deepcopy(d)
+    d9["controls"]["throttle_frac"] = 0.9
+    from_file = fm.Simulation(fm.load_scenario(d9, base_dir=str(ROOT / "scenarios")))
+    sim = fm.Simulation(fm.load_scenario(d, base_dir=str(ROOT / "scenarios")))
     h = sim.control_handle("throttle_frac")
     assert h.name == "throttle_frac"
     sim.set_control(h, 0.9)

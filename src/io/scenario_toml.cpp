@@ -7,6 +7,7 @@
 #include "fdmkit/io/daveml_aircraft.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/toml_reader.hpp"
+#include "fdmkit/io/trim_toml.hpp"
 #include "fdmkit/io/wind_toml.hpp"
 #include "fdmkit/math/units.hpp"
 
@@ -184,6 +185,30 @@ void parse_input(TomlSection& sec, Scenario& s) {
   sec.reject_unknown();
 }
 
+// With a [trim] section the trim solves the attitude, velocity and body rates: the same keys in
+// [initial] would be silently overwritten, so they are refused.
+void reject_keys_the_trim_sets(TomlSection& init) {
+  static constexpr const char* kSetByTrim[] = {"v_ned", "v_body", "tas", "alpha", "beta", "ground_speed",
+                                               "track", "flight_path", "phi", "theta", "body_rates"};
+  for (const std::string& key : init.keys())
+    for (const char* prefix : kSetByTrim)
+      if (key.rfind(prefix, 0) == 0)
+        init.fail(key, "set by the [trim] section (it solves attitude, velocity and rates); with [trim], "
+                       "[initial] gives only lat, lon, alt_msl and psi");
+}
+
+// Solves the scenario's trim and starts the scenario from it. A failed trim names the file.
+void start_from_trim(Scenario& s, const TrimRequest& req, const std::string& file) {
+  TrimResult r;
+  try {
+    r = trim_scenario(s, req);
+  } catch (const TrimError& e) {
+    throw TrimError(e.result(), file + ": [trim]");
+  }
+  apply_trim(s, r);
+  s.trim = std::make_shared<const TrimResult>(std::move(r));
+}
+
 }  // namespace
 
 Scenario compile_scenario(const toml::table& table, const std::string& file, const std::string& base_dir) {
@@ -247,6 +272,10 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
     }
   }
   for (auto& in : root.sections("input")) parse_input(in, s);
+  if (const auto trim_request = parse_trim_section(root)) {
+    reject_keys_the_trim_sets(*init);
+    start_from_trim(s, *trim_request, file);
+  }
 
   // A start below the ground (or below the stop altitude, which is usually the ground) is bad
   // input, not a run that ends at its first step.

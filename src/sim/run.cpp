@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/sim/csv_recorder.hpp"
 
@@ -41,6 +42,7 @@ void write_sidecar(const Scenario& s, const RunSummary& r, const std::string& pa
   j["steps"] = r.steps;
   j["rows"] = r.rows;
   j["clamped_table_lookups"] = r.clamped_lookups;
+  if (s.trim) j["trim"] = trim_to_json(*s.trim);  // the trimmed start, to reproduce the run
   std::ofstream out(path);
   out << j.dump(2) << "\n";
 }

@@ -17,33 +17,12 @@
 #include <vector>
 
 #include "fdmkit/analysis/airspeed.hpp"
+#include "fdmkit/analysis/trim_request.hpp"
 #include "fdmkit/dynamics/derivatives.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/sim/scenario.hpp"
 
 namespace fdmkit {
-
-enum class TrimKind { StraightLevel, Climb, LevelTurn, Pullup, SteadySideslip, OnGround };
-
-std::string_view trim_kind_name(TrimKind k);  // "straight_level", "climb", ...
-std::optional<TrimKind> trim_kind_from_name(std::string_view name);
-
-struct TrimRequest {
-  TrimKind kind = TrimKind::StraightLevel;
-  AirspeedKind airspeed_kind = AirspeedKind::Tas;
-  double airspeed = 0.0;                  // m/s (TAS, CAS or EAS) or the Mach number
-  std::optional<double> alt_msl_m;        // unset: the scenario's initial altitude (0 for trim())
-  std::optional<double> heading_rad;      // body heading psi; unset: the scenario's initial psi
-  double lat_rad = 0.0, lon_rad = 0.0;    // trim point (local gravity and tangent plane)
-  std::optional<double> flight_path_rad;  // climb: air-relative flight-path angle, or
-  std::optional<double> climb_rate_mps;   //        climb rate (negative: descent)
-  std::optional<double> bank_rad;         // level_turn: bank angle, or
-  std::optional<double> turn_rate_radps;  //             turn rate (positive to the right)
-  double load_factor = 1.0;               // pullup: normal load factor at the bottom of the pull-up
-  double beta_rad = 0.0;                  // steady_sideslip
-  Controls controls{};                    // channels not solved for (flap, gear ...) and fixed ones
-  std::vector<Control> fixed;             // trim controls held at `controls` (throttle: gamma free)
-};
 
 struct TrimResidual {
   std::string name;  // "u_dot_mps2", ..., "climb_rate_mps"
@@ -86,7 +65,9 @@ struct TrimResult {
 
 class TrimError : public RunError {
  public:
-  explicit TrimError(TrimResult r) : RunError("trim failed: " + r.reason), result_(std::move(r)) {}
+  // `where` names what was being trimmed, e.g. "scenarios/cruise.toml: [trim]".
+  explicit TrimError(TrimResult r, const std::string& where = "")
+      : RunError((where.empty() ? "" : where + ": ") + "trim failed: " + r.reason), result_(std::move(r)) {}
   const TrimResult& result() const { return result_; }
 
  private:

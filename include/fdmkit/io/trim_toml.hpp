@@ -29,8 +29,8 @@ std::optional<TrimRequest> parse_trim_section(TomlSection& root);
 // longitude stay) and base controls from a trim.
 void apply_trim(Scenario& s, const TrimResult& trim);
 
-// Until the scenario loader reads [trim] itself: loads the scenario without its [trim] section
-// and returns that section's request.
+// Loads the scenario without solving its [trim] section (the analysis commands solve it
+// themselves, or linearise about the untrimmed initial state) and returns that section's request.
 std::pair<Scenario, std::optional<TrimRequest>> load_scenario_with_trim(const std::string& path);
 
 }  // namespace fdmkit

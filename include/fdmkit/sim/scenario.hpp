@@ -1,5 +1,6 @@
 #pragma once
 // A scenario: which aircraft, which environment, where it starts, how it is flown and logged.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,8 @@
 #include "fdmkit/sim/input_schedule.hpp"
 
 namespace fdmkit {
+
+struct TrimResult;  // analysis/trim.hpp
 
 enum class RatesFrame { Inertial, Earth, Ned };
 
@@ -43,6 +46,10 @@ struct Scenario {
   double ground_alt_msl = 0.0;        // terrain height under the aircraft (turbulence uses AGL)
   std::uint64_t turbulence_stream = 0;  // independent stream per aircraft of a batch
   OutputSpec output;
+  // The trim the run starts from (the [trim] section), nullptr when there is none. The loader
+  // solves it and sets `initial` and `base_controls` from it, so every front end (run, batch,
+  // Monte Carlo, Python, real time) starts from this one trim.
+  std::shared_ptr<const TrimResult> trim;
 };
 
 }  // namespace fdmkit
