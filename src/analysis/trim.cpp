@@ -7,6 +7,7 @@
 
 #include "fdmkit/analysis/local_state.hpp"
 #include "fdmkit/math/units.hpp"
+#include "fdmkit/sim/simulation.hpp"
 #include "trim_problem.hpp"
 
 namespace fdmkit {
@@ -54,6 +55,8 @@ TrimProblem::TrimProblem(const AircraftModel& m, const Environment& scenario_env
   psi = r.heading_rad.value_or(0.0);
   beta = r.kind == TrimKind::SteadySideslip ? r.beta_rad : 0.0;
   env = analysis_environment(scenario_env, Geodetic{r.lat_rad, r.lon_rad, alt});
+  earth_env = scenario_env;
+  round_earth = scenario_env.earth.shape != EarthShape::Flat;
   atm = env.atmosphere.at_geometric(alt);
   V = true_airspeed(r.airspeed_kind, r.airspeed, atm);
   const State x0 = state_from_local(env.earth, [&] {
@@ -99,16 +102,26 @@ TrimProblem::TrimProblem(const AircraftModel& m, const Environment& scenario_env
   values[int(TrimVar::TurnRate)] = has_turn ? *r.turn_rate_radps : 0.0;
   for (TrimVar v : {TrimVar::Throttle, TrimVar::Elevator, TrimVar::Aileron, TrimVar::Rudder})
     values[int(v)] = r.controls[*trim_var_control(v)];
-  unknowns = {TrimVar::Alpha, TrimVar::Theta};
-  unknowns.push_back(r.kind == TrimKind::LevelTurn && has_bank ? TrimVar::TurnRate : TrimVar::Phi);
-  for (TrimVar v : {TrimVar::Throttle, TrimVar::Elevator, TrimVar::Aileron, TrimVar::Rudder})
-    if (!is_fixed(r, *trim_var_control(v))) unknowns.push_back(v);
   gamma_constrained = !is_fixed(r, Control::Throttle);
+  unknowns = {TrimVar::Alpha, TrimVar::Theta};
+  if (r.longitudinal_only) {
+    if (r.kind != TrimKind::StraightLevel && r.kind != TrimKind::Climb && r.kind != TrimKind::Pullup)
+      bad("trim.axes", "a longitudinal-only trim is for straight_level, climb or pullup");
+    for (TrimVar v : {TrimVar::Throttle, TrimVar::Elevator})
+      if (!is_fixed(r, *trim_var_control(v))) unknowns.push_back(v);
+    equations = {0, 2, 4};
+  } else {
+    unknowns.push_back(r.kind == TrimKind::LevelTurn && has_bank ? TrimVar::TurnRate : TrimVar::Phi);
+    for (TrimVar v : {TrimVar::Throttle, TrimVar::Elevator, TrimVar::Aileron, TrimVar::Rudder})
+      if (!is_fixed(r, *trim_var_control(v))) unknowns.push_back(v);
+    equations = {0, 1, 2, 3, 4, 5};
+  }
+  if (gamma_constrained) equations.push_back(6);
 }
 
-int TrimProblem::residual_count() const { return gamma_constrained ? 7 : 6; }
+int TrimProblem::residual_count() const { return static_cast<int>(equations.size()); }
 
-const char* TrimProblem::residual_name(int i) const { return kResidualNames[i]; }
+const char* TrimProblem::residual_name(int i) const { return kResidualNames[equations[i]]; }
 
 void TrimProblem::assemble(const VarArray& v, State& x, Controls& u, Vec3& v_AB_B) const {
   const double a = v[int(TrimVar::Alpha)], th = v[int(TrimVar::Theta)], ph = v[int(TrimVar::Phi)];
@@ -133,6 +146,19 @@ void TrimProblem::assemble(const VarArray& v, State& x, Controls& u, Vec3& v_AB_
     u[*trim_var_control(c)] = v[int(c)];
 }
 
+State TrimProblem::on_round_earth(const State& x) const {
+  const LocalVector xl = local_from_state(env.earth, x, 0.0);
+  InitialCondition ic;
+  ic.position = Geodetic{req.lat_rad, req.lon_rad, alt};
+  ic.attitude_N = {xl[int(LocalIndex::Phi)], xl[int(LocalIndex::Theta)], xl[int(LocalIndex::Psi)]};
+  ic.v_EB_N = x.v_IB_I();  // a flat Earth's inertial frame is the local NED
+  ic.w_B = x.w_IB_B();
+  ic.rates_frame = RatesFrame::Ned;
+  State xr = initial_state(earth_env.earth, ic);
+  for (int i = State::kRigid; i < State::kSize; ++i) xr.x[i] = x.x[i];  // engine, law and other sub-states
+  return xr;
+}
+
 void TrimProblem::residuals(const VarArray& v, Eigen::VectorXd& r, Evaluation* out) const {
   State x;
   Controls u;
@@ -140,22 +166,50 @@ void TrimProblem::residuals(const VarArray& v, Eigen::VectorXd& r, Evaluation* o
   assemble(v, x, u, v_AB_B);
   Workspace ws;
   Evaluation ev;
-  evaluate(model, env, x, u, 0.0, ws, ev);
-  // Accelerations of the velocity relative to the air mass (equal to the Earth-relative ones in
-  // still air): d/dt v_AB_B = R_BI (a_IB_I - wind_dot_I) - w_IB_B x v_AB_B.
-  const Mat3 R_BI = ev.R_IB.transpose();
+  const Vec3 w_NB_B = x.w_IB_B();  // flat: the inertial frame is N
   const Vec3 v_EB_N = x.v_IB_I();
   const double hdot = -v_EB_N.z();
   const double dh = 1.0;
   const Vec3 wind_dot_N = (env.wind.at(0.0, alt + dh) - env.wind.at(0.0, alt - dh)) / (2.0 * dh) * hdot;
-  const Vec3 vdot = R_BI * (ev.a_IB_I - wind_dot_N) - x.w_IB_B().cross(v_AB_B);
-  r.resize(residual_count());
-  r.segment<3>(0) = vdot;
-  r.segment<3>(3) = ev.w_dot_B;
-  if (gamma_constrained) {
-    const double climb_air = -(ev.R_IB * v_AB_B).z();
-    r[6] = climb_air - V * std::sin(gamma);
+  Vec3 vdot, wdot;
+  if (!round_earth) {
+    evaluate(model, env, x, u, 0.0, ws, ev);
+    // Accelerations of the velocity relative to the air mass (equal to the Earth-relative ones
+    // in still air): d/dt v_AB_B = R_BI (a_IB_I - wind_dot_I) - w_IB_B x v_AB_B.
+    vdot = ev.R_IB.transpose() * (ev.a_IB_I - wind_dot_N) - w_NB_B.cross(v_AB_B);
+    wdot = ev.w_dot_B;
+  } else {
+    // Steady on a round, rotating Earth: velocity constant in the local NED frame that travels
+    // with the aircraft and body rates constant relative to it. The NED-frame acceleration is a
+    // central difference of the NED velocity along the state derivative (the NED frame's own
+    // turn, Coriolis and centripetal terms come in without being written out).
+    const State xr = on_round_earth(x);
+    StateDerivative xd;
+    derivatives(model, earth_env, xr, u, 0.0, ws, xd);
+    constexpr double h = 1e-3;  // s
+    State xp = xr, xm = xr;
+    for (int i = 0; i < State::kRigid; ++i) {
+      xp.x[i] += h * xd.x[i];
+      xm.x[i] -= h * xd.x[i];
+    }
+    xp.normalize_attitude();
+    xm.normalize_attitude();
+    Evaluation ep, em;
+    evaluate(model, earth_env, xp, u, h, ws, ep);
+    evaluate(model, earth_env, xm, u, -h, ws, em);
+    evaluate(model, earth_env, xr, u, 0.0, ws, ev);
+    const Vec3 a_EB_N = (ep.v_EB_N - em.v_EB_N) / (2.0 * h);
+    const Mat3 R_BN = (ev.R_IN.transpose() * ev.R_IB).transpose();
+    vdot = R_BN * (a_EB_N - wind_dot_N) - w_NB_B.cross(v_AB_B);
+    // d/dt (w_NB_B) seen in B = w_dot_IB_B + w_NB_B x w_IN_B (the NED frame's rate held).
+    const Vec3 w_IN_B = xr.w_IB_B() - w_NB_B;
+    wdot = ev.w_dot_B + w_NB_B.cross(w_IN_B);
   }
+  const double climb_air = -(quat_from_euler({v[int(TrimVar::Phi)], v[int(TrimVar::Theta)], psi})
+                                 .toRotationMatrix() * v_AB_B).z();
+  const double all[7] = {vdot.x(), vdot.y(), vdot.z(), wdot.x(), wdot.y(), wdot.z(), climb_air - V * std::sin(gamma)};
+  r.resize(residual_count());
+  for (int i = 0; i < r.size(); ++i) r[i] = all[equations[i]];
   if (out) *out = ev;
 }
 

@@ -21,7 +21,9 @@ struct TrimProblem {
 
   const AircraftModel& model;
   TrimRequest req;
-  Environment env;         // flat analysis environment
+  Environment env;         // flat analysis environment (the result's state and linear models)
+  Environment earth_env;   // the scenario's own environment: the equations are solved in it
+  bool round_earth = false;
   AtmosphereSample atm{};
   double V = 0, alt = 0, psi = 0, beta = 0, gravity = 9.80665;
   double gamma = 0;        // target air-relative flight path
@@ -29,11 +31,16 @@ struct TrimProblem {
   double pitch_rate = 0;   // theta-dot of a pull-up
   VarArray values{};       // every variable; the unknowns' entries are overwritten by the solver
   std::vector<TrimVar> unknowns;
+  std::vector<int> equations;  // indices of the equations solved, into the full list of seven
 
   int residual_count() const;
   const char* residual_name(int i) const;
   void assemble(const VarArray& v, State& x, Controls& u, Vec3& v_AB_B) const;
   void residuals(const VarArray& v, Eigen::VectorXd& r, Evaluation* ev = nullptr) const;
+  // The flat analysis state `x` placed on the round Earth: same geodetic point, NED attitude,
+  // Earth-relative NED velocity and NED-relative body rates (initial_state adds the Earth and
+  // transport rates).
+  State on_round_earth(const State& x) const;
   Eigen::VectorXd pack(const VarArray& v) const;
   VarArray unpack(const Eigen::VectorXd& z) const;
   void bounds(bool relaxed, double alpha_max, Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;

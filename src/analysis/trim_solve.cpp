@@ -60,7 +60,8 @@ void fill(const TrimProblem& P, const TrimProblem::VarArray& v, int iterations, 
   res.phi_rad = v[int(TrimVar::Phi)];
   res.psi_rad = P.psi;
   res.turn_rate_radps = v[int(TrimVar::TurnRate)];
-  res.gamma_rad = std::asin(std::clamp(-(ev.R_IB * v_AB_B).z() / P.V, -1.0, 1.0));
+  const Mat3 R_NB = ev.R_IN.transpose() * ev.R_IB;  // the flat or the round Earth of the residuals
+  res.gamma_rad = std::asin(std::clamp(-(R_NB * v_AB_B).z() / P.V, -1.0, 1.0));
   res.p_radps = x.w_IB_B().x();
   res.q_radps = x.w_IB_B().y();
   res.r_radps = x.w_IB_B().z();

@@ -55,6 +55,13 @@ std::optional<TrimRequest> parse_trim_section(TomlSection& root) {
   } else if (req.kind == TrimKind::SteadySideslip) {
     sec->fail("beta_deg", "a steady sideslip needs its sideslip angle");
   }
+  if (auto axes = sec->string("axes")) {
+    if (*axes == "longitudinal") req.longitudinal_only = true;
+    else if (*axes != "all") sec->fail("axes", "expected \"all\" (the default) or \"longitudinal\", got '" + *axes + "'");
+    if (req.longitudinal_only && req.kind != TrimKind::StraightLevel && req.kind != TrimKind::Climb &&
+        req.kind != TrimKind::Pullup)
+      sec->fail("axes", "a longitudinal-only trim is for straight_level, climb or pullup");
+  }
   if (auto fixed = sec->strings("fixed")) {
     for (const std::string& name : *fixed) {
       const auto c = control_from_name(name);

@@ -49,6 +49,9 @@ TEST(TrimToml, ReadsEveryKindWithUnits) {
   EXPECT_DOUBLE_EQ(r->beta_rad, units::deg(4.0));
   r = parse("[trim]\nkind = 'on_ground'\n");
   EXPECT_EQ(r->kind, TrimKind::OnGround);
+  EXPECT_FALSE(r->longitudinal_only);
+  r = parse("[trim]\ntas_mps = 20.0\naxes = 'longitudinal'\n");
+  EXPECT_TRUE(r->longitudinal_only);
 }
 
 TEST(TrimToml, ErrorsNameTheKey) {
@@ -68,6 +71,10 @@ TEST(TrimToml, ErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("[trim]\ntas_mps = 20.0\nspeed_mps = 3.0\n").find("speed_mps"), std::string::npos);
   EXPECT_NE(error_of("[trim]\ntas_furlong = 20.0\n").find("unknown unit 'furlong'"), std::string::npos);
+  EXPECT_NE(error_of("[trim]\ntas_mps = 20.0\naxes = 'lateral'\n").find("'trim.axes': expected \"all\""), std::string::npos);
+  EXPECT_NE(error_of("[trim]\nkind = 'level_turn'\ntas_mps = 20.0\nbank_deg = 20.0\naxes = 'longitudinal'\n")
+                .find("a longitudinal-only trim is for straight_level, climb or pullup"),
+            std::string::npos);
 }
 
 TEST(TrimToml, ApplyTrimSetsTheInitialConditionAndControls) {

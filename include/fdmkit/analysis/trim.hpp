@@ -1,8 +1,9 @@
 #pragma once
 // Trim: the state and controls at which the body-axis accelerations (u, v, w, p, q, r dot) vanish
 // for a requested flight condition, solved by bounded Levenberg-Marquardt on derivatives().
-// Trims are computed on the flat tangent Earth of the trim point (analysis_environment in
-// local_state.hpp; Earth-rate terms left out). A failed trim says why (TrimResult::reason).
+// The equations are solved in the given environment (on a round rotating Earth: steady relative
+// to the travelling local NED frame); the result's state and env are the flat tangent Earth of the
+// point (analysis_environment in local_state.hpp), for linear models. A failed trim says why.
 //
 // Unknowns per kind (beta is given: 0, or beta_rad for steady_sideslip):
 //   straight_level, climb, steady_sideslip: alpha, theta, phi, throttle, elevator, aileron, rudder
@@ -11,6 +12,7 @@
 // Equations: u_dot, v_dot, w_dot (m/s^2), p_dot, q_dot, r_dot (rad/s^2) of the body relative to
 // the local frame, and the climb rate V sin(gamma) (m/s, air-relative flight path) unless the
 // throttle is fixed, when the flight path is free (a glide at idle, for instance).
+// TrimRequest::longitudinal_only: alpha, theta, throttle, elevator for u_dot, w_dot, q_dot, climb.
 #include <optional>
 #include <string>
 #include <string_view>

@@ -28,6 +28,11 @@ struct TrimRequest {
   std::optional<double> turn_rate_radps;  //             turn rate (positive to the right)
   double load_factor = 1.0;               // pullup: normal load factor at the bottom of the pull-up
   double beta_rad = 0.0;                  // steady_sideslip
+  // Longitudinal axes only (straight_level, climb, pullup): alpha, theta, throttle and elevator
+  // zero u_dot, w_dot, q_dot (and the climb rate); bank, aileron and rudder stay as given. This is
+  // the trim of the NESC check cases, whose references leave the small lateral forces of a round
+  // rotating Earth untrimmed.
+  bool longitudinal_only = false;
   Controls controls{};                    // channels not solved for (flap, gear ...) and fixed ones
   std::vector<Control> fixed;             // trim controls held at `controls` (throttle: gamma free)
 };

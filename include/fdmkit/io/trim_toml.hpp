@@ -11,6 +11,7 @@
 //   beta_deg = 5.0               # steady_sideslip
 //   fixed = ["throttle_frac"]    # optional: controls held at their [controls] value (throttle:
 //                                #   the flight path is solved for)
+//   axes = "longitudinal"        # optional: alpha, theta, throttle, elevator only (default "all")
 #include <optional>
 #include <string>
 #include <utility>
