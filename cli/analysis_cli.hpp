@@ -90,6 +90,11 @@ inline json trim_json(const TrimResult& t) {
   j["residuals"] = res;
   j["iterations"] = t.iterations;
   j["at_limits"] = t.at_limits;
+  if (r.kind == TrimKind::OnGround) {
+    json gear = json::array();
+    for (const auto& g : t.gear) gear.push_back({{"name", g.name}, {"normal_n", g.normal_n}, {"compression_m", g.compression_m}});
+    j["ground"] = {{"height_agl_m", t.height_agl_m}, {"creep_speed_mps", t.creep_speed_mps}, {"gear", gear}};
+  }
   const auto& ic = t.initial;
   j["initial"] = {{"alt_msl_m", ic.position.alt},
                   {"phi_deg", to_deg(ic.attitude_N.phi)}, {"theta_deg", to_deg(ic.attitude_N.theta)},

@@ -31,6 +31,11 @@ void print_trim(const OperatingPoint& op) {
   fmt::print("  residuals\n");
   for (const auto& r : t.residuals) fmt::print("    {:<16} {:>12.3e}\n", r.name, r.value);
   for (const auto& s : t.at_limits) fmt::print("  at limit: {}\n", s);
+  if (t.request.kind == TrimKind::OnGround) {
+    fmt::print("  ground   CG {:.4f} m above the ground, creep {:.3g} m/s\n", t.height_agl_m, t.creep_speed_mps);
+    for (const auto& g : t.gear)
+      fmt::print("    gear {:<12} normal {:>10.2f} N, compression {:.4f} m\n", g.name, g.normal_n, g.compression_m);
+  }
 }
 
 void run(const Args& a) {

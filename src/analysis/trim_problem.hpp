@@ -48,4 +48,8 @@ double lift_coefficient(const AircraftModel& m, double V, double alt, const Atmo
 double elevator_for_zero_pitching_moment(const AircraftModel& m, double V, double alt,
                                          const AtmosphereSample& atm, double alpha, Controls u);
 
+// Trim at rest on the ground (src/analysis/trim_ground.cpp).
+TrimResult solve_ground_trim(const AircraftModel& model, const Environment& scenario_env, const TrimRequest& req,
+                             const TrimOptions& opt);
+
 }  // namespace fdmkit::detail

@@ -167,13 +167,9 @@ void diagnose(const TrimProblem& P, const TrimProblem::VarArray& start, double a
 
 TrimResult solve_trim(const AircraftModel& model, const Environment& env, const TrimRequest& req,
                       const TrimOptions& opt) {
+  if (req.kind == TrimKind::OnGround) return detail::solve_ground_trim(model, env, req, opt);
   TrimResult res;
   res.request = req;
-  if (req.kind == TrimKind::OnGround) {
-    res.failure = TrimFailure::NotSupported;
-    res.reason = "kind on_ground is not supported: no landing gear model yet (the aircraft model has no gear)";
-    return res;
-  }
   const TrimProblem P(model, env, req);
   res.env = P.env;
 

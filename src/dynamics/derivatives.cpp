@@ -56,11 +56,16 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   if (model.daveml)
     daveml_thrust_wrench(model, ev.air, ev.geodetic.alt, ev.atmosphere.density, uc, ws, ev, ev.f_thrust_B, ev.m_thrust_B);
 
+  if (!model.gear.empty()) {
+    const Vec3 w_EB_B = x.w_IB_B() - R_BI * omega_IE_I;
+    gear_wrench(model, R_NB, ev.geodetic.alt - env.ground_alt_msl, ev.v_EB_N, w_EB_B, uc, ev.gear);
+  }
+
   const auto& mp = model.mass;
   ev.gravitation_I = env.earth.gravitation_I(r_I, t, ev.geodetic);
-  ev.a_IB_I = ev.R_IB * (ev.f_aero_B + ev.f_thrust_B) / mp.mass + ev.gravitation_I;
+  ev.a_IB_I = ev.R_IB * (ev.f_aero_B + ev.f_thrust_B + ev.gear.f_B) / mp.mass + ev.gravitation_I;
   const Vec3 w = x.w_IB_B();
-  const Vec3 moment = ev.m_aero_B + ev.m_thrust_B;
+  const Vec3 moment = ev.m_aero_B + ev.m_thrust_B + ev.gear.m_B;
   ev.w_dot_B = mp.inertia_inv_B * (moment - w.cross(mp.inertia_B * w));
 }
 

@@ -232,6 +232,57 @@ Engine parse_engine(TomlSection& sec) {
   return e;
 }
 
+// [[gear]]: one landing-gear contact point (docs/aircraft-format.md).
+GearContact parse_gear(TomlSection& sec) {
+  GearContact g;
+  g.name = sec.require_string("name");
+  g.position_B = sec.require_vec3_quantity("position", Dim::Length);
+  g.spring = sec.require_quantity("spring", Dim::Stiffness);
+  if (!(g.spring > 0.0)) sec.fail(sec.quantity_key("spring", Dim::Stiffness), "expected a spring stiffness > 0");
+  g.damping = sec.quantity("damping", Dim::Damping).value_or(0.0);
+  if (!(g.damping >= 0.0)) sec.fail(sec.quantity_key("damping", Dim::Damping), "expected a damping coefficient >= 0");
+  g.rebound_damping = sec.quantity("rebound_damping", Dim::Damping).value_or(g.damping);
+  if (!(g.rebound_damping >= 0.0))
+    sec.fail(sec.quantity_key("rebound_damping", Dim::Damping), "expected a damping coefficient >= 0");
+  const auto coefficient = [&](const char* key, double fallback) {
+    const double mu = sec.number(key).value_or(fallback);
+    if (!(mu >= 0.0 && mu <= 2.0)) sec.fail(key, "expected a friction coefficient in [0, 2]");
+    return mu;
+  };
+  g.static_friction = coefficient("static_friction", 0.8);
+  g.rolling_friction = coefficient("rolling_friction", 0.02);
+  const std::string brake = sec.string("brake").value_or("none");
+  if (brake == "left") g.brake = BrakeGroup::Left;
+  else if (brake == "right") g.brake = BrakeGroup::Right;
+  else if (brake != "none") sec.fail("brake", "unknown brake group '" + brake + "'; expected left, right or none");
+  if (g.brake != BrakeGroup::None) {
+    g.brake_friction = coefficient("brake_friction", 0.5);
+  } else if (sec.has("brake_friction")) {
+    sec.fail("brake_friction", "a braking coefficient needs a brake group (brake = \"left\" or \"right\")");
+  }
+  g.steerable = sec.boolean("steerable").value_or(false);
+  if (g.steerable) {
+    if (!sec.has_quantity("max_steering"))
+      sec.fail("max_steering_deg", "missing required key for a steerable wheel (the largest steering angle)");
+    g.max_steer = sec.require_quantity("max_steering", Dim::Angle);
+    if (!(g.max_steer > 0.0 && g.max_steer <= units::kPi / 2.0))
+      sec.fail(sec.quantity_key("max_steering", Dim::Angle), "expected a steering limit in (0, 90] deg");
+    g.rudder_to_steering = sec.number("rudder_to_steering").value_or(0.0);
+  } else {
+    for (const char* key : {"rudder_to_steering"})
+      if (sec.has(key)) sec.fail(key, "only for a steerable wheel (steerable = true)");
+    if (sec.has_quantity("max_steering"))
+      sec.fail(sec.quantity_key("max_steering", Dim::Angle), "only for a steerable wheel (steerable = true)");
+  }
+  g.retractable = sec.boolean("retractable").value_or(false);
+  g.friction_speed = sec.quantity("friction_speed", Dim::Speed).value_or(0.05);
+  if (!(g.friction_speed > 0.0))
+    sec.fail(sec.quantity_key("friction_speed", Dim::Speed), "expected a regularisation speed > 0");
+  sec.string("description");
+  sec.reject_unknown();
+  return g;
+}
+
 }  // namespace
 
 void validate_mass_properties(const MassProperties& m, const std::string& file, int line) {
@@ -329,6 +380,15 @@ AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& f
   }
 
   for (auto& e : root.sections("engine")) model->engines.push_back(parse_engine(e));
+  auto gear_sections = root.sections("gear");
+  for (auto& g : gear_sections) {
+    if (model->gear.size() == static_cast<std::size_t>(kMaxGear))
+      g.fail("name", "too many [[gear]] contact points: at most " + std::to_string(kMaxGear));
+    GearContact c = parse_gear(g);
+    for (const auto& other : model->gear)
+      if (other.name == c.name) g.fail("name", "duplicate gear name '" + c.name + "'");
+    model->gear.push_back(std::move(c));
+  }
 
   auto& lim = model->limits;
   for (int c = 0; c < kControlCount; ++c) {

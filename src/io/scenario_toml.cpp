@@ -44,6 +44,7 @@ void parse_environment(TomlSection& sec, Environment& env, double& ground_alt) {
   e.validate(sec.file().c_str());
   const double dT = sec.quantity("temperature_offset", Dim::TemperatureDelta).value_or(0.0);
   ground_alt = sec.quantity("ground_alt_msl", Dim::Length).value_or(0.0);
+  env.ground_alt_msl = ground_alt;  // the landing gear's ground plane
   const double p0 = sec.quantity("sea_level_pressure", Dim::Pressure).value_or(us1976::kSeaLevelPressure);
   if (!(p0 > 0.0)) sec.fail("sea_level_pressure_pa", "expected a pressure > 0");
   if (!(288.15 + dT > 150.0)) sec.fail("temperature_offset_k", "the offset makes the sea-level temperature implausible");

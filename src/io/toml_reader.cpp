@@ -28,6 +28,9 @@ const std::vector<UnitFactor>& units_for(Dim dim) {
   static const std::vector<UnitFactor> temp{{"k", 1.0}, {"degr", kRankineToKelvin}};
   static const std::vector<UnitFactor> freq{{"hz", 1.0}};
   static const std::vector<UnitFactor> power{{"w", 1.0}, {"kw", 1000.0}, {"hp", 745.69987158227022}};
+  // Spring stiffness (N/m) and damping coefficient (N s/m) of landing gear.
+  static const std::vector<UnitFactor> stiffness{{"npm", 1.0}, {"lbfpft", kLbfToN / kFtToM}, {"lbfpin", kLbfToN / 0.0254}};
+  static const std::vector<UnitFactor> damping{{"nspm", 1.0}, {"lbfspft", kLbfToN / kFtToM}};
   switch (dim) {
     case Dim::None: return none;
     case Dim::Length: return length;
@@ -43,6 +46,8 @@ const std::vector<UnitFactor>& units_for(Dim dim) {
     case Dim::TemperatureDelta: return temp;
     case Dim::Frequency: return freq;
     case Dim::Power: return power;
+    case Dim::Stiffness: return stiffness;
+    case Dim::Damping: return damping;
   }
   return none;
 }

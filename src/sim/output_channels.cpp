@@ -1,5 +1,7 @@
 #include "fdmkit/sim/output_channels.hpp"
 
+#include <algorithm>
+
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/math/units.hpp"
 
@@ -20,6 +22,15 @@ EulerAngles euler_N(const OutputContext& c) {
   return euler_from_rotation(c.ev.R_IN.transpose() * c.ev.R_IB);
 }
 Vec3 v_EB_B(const OutputContext& c) { return c.ev.R_IB.transpose() * (c.ev.R_IN * c.ev.v_EB_N); }
+template <int I>
+double gear_normal(const OutputContext& c) { return c.ev.gear.normal[I]; }
+template <int I>
+double gear_compression(const OutputContext& c) { return c.ev.gear.compression[I]; }
+double gear_normal_total(const OutputContext& c) {
+  double sum = 0.0;
+  for (double n : c.ev.gear.normal) sum += n;
+  return sum;
+}
 
 const std::vector<Channel> kChannels = {
     {"time_s", "simulation time", [](const OutputContext& c) { return c.t; }},
@@ -72,12 +83,32 @@ const std::vector<Channel> kChannels = {
     {"fx_thrust_n", "thrust force, body x", [](const OutputContext& c) { return c.ev.f_thrust_B.x(); }},
     {"fy_thrust_n", "thrust force, body y", [](const OutputContext& c) { return c.ev.f_thrust_B.y(); }},
     {"fz_thrust_n", "thrust force, body z", [](const OutputContext& c) { return c.ev.f_thrust_B.z(); }},
+    {"fx_gear_n", "landing-gear force, body x", [](const OutputContext& c) { return c.ev.gear.f_B.x(); }},
+    {"fy_gear_n", "landing-gear force, body y", [](const OutputContext& c) { return c.ev.gear.f_B.y(); }},
+    {"fz_gear_n", "landing-gear force, body z", [](const OutputContext& c) { return c.ev.gear.f_B.z(); }},
+    {"weight_on_wheels", "1 when any contact point carries load, else 0", [](const OutputContext& c) { return c.ev.gear.on_ground > 0 ? 1.0 : 0.0; }},
+    {"gear_contacts", "number of contact points carrying load", [](const OutputContext& c) { return double(c.ev.gear.on_ground); }},
+    {"gear_normal_total_n", "sum of the gear normal forces", gear_normal_total},
+    {"gear_normal_0_n", "normal force of the first [[gear]] contact point", gear_normal<0>},
+    {"gear_normal_1_n", "normal force of the second contact point", gear_normal<1>},
+    {"gear_normal_2_n", "normal force of the third contact point", gear_normal<2>},
+    {"gear_normal_3_n", "normal force of the fourth contact point", gear_normal<3>},
+    {"gear_normal_4_n", "normal force of the fifth contact point", gear_normal<4>},
+    {"gear_normal_5_n", "normal force of the sixth contact point", gear_normal<5>},
+    {"gear_compression_0_m", "compression of the first [[gear]] contact point", gear_compression<0>},
+    {"gear_compression_1_m", "compression of the second contact point", gear_compression<1>},
+    {"gear_compression_2_m", "compression of the third contact point", gear_compression<2>},
+    {"gear_compression_3_m", "compression of the fourth contact point", gear_compression<3>},
+    {"gear_compression_4_m", "compression of the fifth contact point", gear_compression<4>},
+    {"gear_compression_5_m", "compression of the sixth contact point", gear_compression<5>},
     {"cl", "lift coefficient", [](const OutputContext& c) { return c.ev.coefficients[int(Coef::CL)]; }},
     {"cd", "drag coefficient", [](const OutputContext& c) { return c.ev.coefficients[int(Coef::CD)]; }},
     {"elevator_rad", "elevator command (with trim)", [](const OutputContext& c) { return c.u[Control::Elevator]; }},
     {"aileron_rad", "aileron command", [](const OutputContext& c) { return c.u[Control::Aileron]; }},
     {"rudder_rad", "rudder command", [](const OutputContext& c) { return c.u[Control::Rudder]; }},
     {"throttle_frac", "throttle command", [](const OutputContext& c) { return c.u[Control::Throttle]; }},
+    {"brake_left_frac", "left brake (brake_frac + brake_left_frac, clamped)", [](const OutputContext& c) { return std::clamp(c.u[Control::Brake] + c.u[Control::BrakeLeft], 0.0, 1.0); }},
+    {"brake_right_frac", "right brake (brake_frac + brake_right_frac, clamped)", [](const OutputContext& c) { return std::clamp(c.u[Control::Brake] + c.u[Control::BrakeRight], 0.0, 1.0); }},
     {"quat_norm_error", "|q| - 1 of the attitude quaternion", [](const OutputContext& c) { return c.x.q_IB().norm() - 1.0; }},
 };
 

@@ -50,6 +50,16 @@ io::FlightGearFrame flightgear_frame(const Simulation& sim, const Evaluation& ev
   f.speedbrake_norm = u[Control::Speedbrake];
   f.num_engines = static_cast<int>(std::min<std::size_t>(m.engines.size(), 4));
   for (int i = 0; i < f.num_engines; ++i) f.engines[i].state = io::NetFdmEngineState::Running;
+  // Landing gear: weight on wheels, extension and steering of the first three contact points.
+  f.num_wheels = static_cast<int>(std::min<std::size_t>(m.gear.size(), io::kNetFdmMaxWheels));
+  for (int i = 0; i < f.num_wheels; ++i) {
+    const GearContact& g = m.gear[static_cast<std::size_t>(i)];
+    f.wheels[i].wow = ev.gear.normal[i] > 0.0;
+    f.wheels[i].position_norm = g.retractable ? std::clamp(u[Control::Gear], 0.0, 1.0) : 1.0;
+    if (g.steerable)
+      f.wheels[i].steering_norm =
+          std::clamp((u[Control::Steering] + g.rudder_to_steering * u[Control::Rudder]) / g.max_steer, -1.0, 1.0);
+  }
   f.cur_time_unix_s = static_cast<std::uint32_t>(sim.time());
   return f;
 }

@@ -51,6 +51,7 @@ Simulation::Simulation(const Scenario& s)
       stop_alt_(s.stop_below_alt_msl),
       ground_alt_(s.ground_alt_msl),
       turbulence_stream_(s.turbulence_stream) {
+  env_.ground_alt_msl = s.ground_alt_msl;  // the Scenario's ground is the gear's ground plane
   if (const auto& spec = env_.wind.turbulence()) {
     const double span = spec->wingspan_m.value_or(model_->reference.span);
     turbulence_.emplace(*spec, span);

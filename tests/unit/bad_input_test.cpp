@@ -32,6 +32,7 @@ using testing::source_dir;
 enum class Base {
   Aircraft,           // aircraft/aerosonde.toml
   AircraftWithTable,  // aircraft/aerosonde.toml with one gridded table appended (kTable)
+  AircraftWithGear,   // aircraft/aerosonde.toml with one [[gear]] contact point appended (kGear)
   Scenario,           // scenarios/aerosonde_cruise.toml
   ScenarioWithStop,   // scenarios/sphere_launch.toml
   DaveML,             // ../shared/reference/nesc/models/brick_aero.dml
@@ -45,6 +46,19 @@ coefficient = "CD"
 inputs = ["alpha_deg"]
 alpha_deg = [-10.0, 0.0, 10.0]
 values = [0.01, 0.0, 0.01]
+)";
+
+constexpr const char* kGear = R"(
+[[gear]]
+name = "nose"
+position_m = [0.5, 0.0, 0.3]
+spring_npm = 2000.0
+damping_nspm = 50.0
+static_friction = 0.8
+rolling_friction = 0.02
+brake = "none"
+steerable = true
+max_steering_deg = 30.0
 )";
 
 constexpr const char* kWindCsv =
@@ -98,6 +112,20 @@ const std::vector<Case>& catalogue() {
        "wrong table size: dimension 1 ('alpha_deg') has 3 breakpoints but 2 values"},
       {"table-unknown-input", Base::AircraftWithTable, "inputs =", "inputs = [\"alpha_grad\"]", "aero.table.inputs",
        "unknown input 'alpha_grad'"},
+      {"gear-missing-position", Base::AircraftWithGear, "position_m = [0.5", nullptr, "gear.position_m",
+       "missing required key", At::Line, "[[gear]]"},
+      {"gear-wrong-unit-suffix", Base::AircraftWithGear, "spring_npm", "spring_nm = 2000.0", "gear.spring_nm",
+       "unknown unit 'nm' for spring; expected one of: npm, lbfpft, lbfpin"},
+      {"gear-non-positive-spring", Base::AircraftWithGear, "spring_npm", "spring_npm = -2000.0", "gear.spring_npm",
+       "expected a spring stiffness > 0"},
+      {"gear-negative-damping", Base::AircraftWithGear, "damping_nspm", "damping_nspm = -50.0", "gear.damping_nspm",
+       "expected a damping coefficient >= 0"},
+      {"gear-friction-out-of-range", Base::AircraftWithGear, "static_friction", "static_friction = -0.1",
+       "gear.static_friction", "expected a friction coefficient in [0, 2]"},
+      {"gear-unknown-brake-group", Base::AircraftWithGear, "brake =", "brake = \"both\"", "gear.brake",
+       "unknown brake group 'both'; expected left, right or none"},
+      {"gear-steering-without-limit", Base::AircraftWithGear, "max_steering_deg", nullptr, "gear.max_steering_deg",
+       "missing required key for a steerable wheel", At::Line, "[[gear]]"},
       // --- scenario files ---
       {"unknown-aircraft-path", Base::Scenario, "aircraft =", "aircraft = \"no/such/plane.toml\"", "aircraft",
        "aircraft file not found"},
@@ -138,6 +166,7 @@ std::string base_text(Base b) {
   switch (b) {
     case Base::Aircraft: return read_text(source_dir() + "/aircraft/aerosonde.toml");
     case Base::AircraftWithTable: return read_text(source_dir() + "/aircraft/aerosonde.toml") + kTable;
+    case Base::AircraftWithGear: return read_text(source_dir() + "/aircraft/aerosonde.toml") + kGear;
     // Written elsewhere, so the aircraft path is made absolute (the relocation, not the mutation).
     case Base::Scenario:
       return replace_line(read_text(source_dir() + "/scenarios/aerosonde_cruise.toml"), "aircraft =",
@@ -165,7 +194,8 @@ const char* extension(Base b) {
 void load(Base b, const std::string& path) {
   switch (b) {
     case Base::Aircraft:
-    case Base::AircraftWithTable: load_aircraft(path); break;
+    case Base::AircraftWithTable:
+    case Base::AircraftWithGear: load_aircraft(path); break;
     case Base::Scenario:
     case Base::ScenarioWithStop: load_scenario(path); break;
     case Base::DaveML: load_daveml(path); break;

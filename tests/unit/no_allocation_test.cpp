@@ -260,5 +260,46 @@ TEST(NoAllocation, DerivativesAndStepForEveryAircraftEarthAndIntegrator) {
   EXPECT_GE(combinations, 5 * 3 * 4 * 2);
 }
 
+// The gear in contact: the Navion rolling on its wheels (brakes, steering, friction circle) on
+// every Earth model; the loops above fly it with the gear up, high above the ground.
+TEST(NoAllocation, DerivativesAndStepWithTheGearOnTheGround) {
+  const AircraftModelPtr model = load_aircraft(testing::source_dir() + "/aircraft/navion.toml");
+  ASSERT_FALSE(model->gear.empty());
+  for (const EarthCase& e : kEarths) {
+    Scenario s = make_scenario(model, e, IntegratorKind::RK4, false);
+    s.ground_alt_msl = 200.0;
+    s.initial.position.alt = 200.0 + 1.17;  // wheels 1.25 m below the CG: pressed in by 8 cm
+    s.initial.attitude_N = {0.0, 0.0, 0.7};
+    s.initial.v_EB_N = Vec3(5.0, 1.0, 0.0);
+    s.initial.w_B = Vec3(0.0, 0.0, 0.05);
+    s.base_controls[Control::Gear] = 1.0;
+    s.base_controls[Control::Brake] = 0.5;
+    s.base_controls[Control::BrakeLeft] = 0.3;
+    s.base_controls[Control::Steering] = 0.1;
+    s.base_controls[Control::Throttle] = 0.2;
+    s.dt = 0.005;
+    Simulation sim(s);
+    sim.step();
+    const State x = sim.state();
+    const Controls u = sim.controls();
+    StateDerivative xdot;
+    Workspace ws;
+    Evaluation ev;
+    long allocs = 0, frees = 0;
+    {
+      CountingScope c;
+      derivatives(*model, sim.environment(), x, u, sim.time(), ws, xdot);
+      evaluate(*model, sim.environment(), x, u, sim.time(), ws, ev);
+      for (int i = 0; i < 20; ++i) sim.step();
+      allocs = c.allocations();
+      frees = c.deallocations();
+    }
+    EXPECT_EQ(ev.gear.on_ground, 3) << e.name;
+    EXPECT_EQ(allocs, 0) << e.name;
+    EXPECT_EQ(frees, 0) << e.name;
+    EXPECT_TRUE(sim.state().all_finite()) << e.name;
+  }
+}
+
 }  // namespace
 }  // namespace fdmkit

@@ -260,13 +260,13 @@ TEST(TrimFailure, EquationNotZeroedWithAFixedElevator) {
   EXPECT_NE(t.reason.find("could not be zeroed: residual"), std::string::npos) << t.reason;
 }
 
-TEST(TrimFailure, OnGroundIsNotSupported) {
+TEST(TrimFailure, OnGroundNeedsLandingGear) {
   const Environment env = flat_environment(as::kG);
   TrimRequest r;
   r.kind = TrimKind::OnGround;
   const TrimResult t = solve_trim(*aerosonde(), env, r);
   EXPECT_EQ(t.failure, TrimFailure::NotSupported);
-  EXPECT_NE(t.reason.find("not supported: no landing gear model yet"), std::string::npos) << t.reason;
+  EXPECT_NE(t.reason.find("needs landing gear: the aircraft has no [[gear]]"), std::string::npos) << t.reason;
   EXPECT_THROW(trim(*aerosonde(), env, r), TrimError);
 }
 

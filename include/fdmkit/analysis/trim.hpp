@@ -8,6 +8,8 @@
 //   straight_level, climb, steady_sideslip: alpha, theta, phi, throttle, elevator, aileron, rudder
 //   level_turn: as above with the turn rate instead of phi when the bank is given
 //   pullup: as straight_level with the pitch rate (n - 1) g / V of a pull-up through level flight
+//   on_ground: height of the CG above the ground, theta, phi and the creep speed along body x,
+//              controls as given (brakes, throttle); the airspeed is not used
 // Equations: u_dot, v_dot, w_dot (m/s^2), p_dot, q_dot, r_dot (rad/s^2) of the body relative to
 // the local frame, and the climb rate V sin(gamma) (m/s, air-relative flight path) unless the
 // throttle is fixed, when the flight path is free (a glide at idle, for instance).
@@ -45,6 +47,13 @@ struct TrimRequest {
   std::vector<Control> fixed;             // trim controls held at `controls` (throttle: gamma free)
 };
 
+// On the ground: the load and compression of one landing-gear contact point.
+struct GearLoad {
+  std::string name;
+  double normal_n = 0.0;
+  double compression_m = 0.0;
+};
+
 struct TrimResidual {
   std::string name;  // "u_dot_mps2", ..., "climb_rate_mps"
   double value = 0.0;
@@ -52,7 +61,7 @@ struct TrimResidual {
 
 enum class TrimFailure {
   None,
-  NotSupported,        // on_ground without a gear model
+  NotSupported,        // on_ground without landing gear (or with the gear up)
   BelowStall,          // requested speed below the stall speed
   ThrustInsufficient,  // throttle would have to exceed its maximum
   ThrustExcessive,     // throttle would have to go below its minimum
@@ -82,6 +91,12 @@ struct TrimResult {
   std::vector<TrimResidual> residuals;
   int iterations = 0;
   std::vector<std::string> at_limits;  // controls ending at a limit, e.g. "elevator_rad at -0.5236"
+  // on_ground only: the CG height above the ground plane, each contact point's load, and the
+  // ground speed along body x at which the regularised tyre friction balances a thrust (the
+  // creep of docs/aircraft-format.md, 0 without thrust).
+  double height_agl_m = 0.0;
+  double creep_speed_mps = 0.0;
+  std::vector<GearLoad> gear;
 };
 
 class TrimError : public RunError {

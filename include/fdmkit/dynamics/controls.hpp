@@ -19,6 +19,8 @@ enum class Control : int {
   Brake,
   Steering,
   ElevatorTrim,
+  BrakeLeft,   // differential brakes, added to Brake for the gear of that brake group
+  BrakeRight,
   Count
 };
 inline constexpr int kControlCount = static_cast<int>(Control::Count);
@@ -26,7 +28,8 @@ inline constexpr int kControlCount = static_cast<int>(Control::Count);
 // Boundary names of the channels (scenario files, CSV, Python), with their units.
 inline constexpr std::array<std::string_view, kControlCount> kControlNames{
     "elevator_rad", "aileron_rad", "rudder_rad", "throttle_frac", "flap_rad",
-    "speedbrake_frac", "gear_frac", "brake_frac", "steering_rad", "elevator_trim_rad"};
+    "speedbrake_frac", "gear_frac", "brake_frac", "steering_rad", "elevator_trim_rad",
+    "brake_left_frac", "brake_right_frac"};
 
 std::optional<Control> control_from_name(std::string_view name);
 

@@ -27,6 +27,15 @@ struct AirData {
   Vec3 w_AB_B = Vec3::Zero();  // angular velocity of B relative to the air mass, body axes
 };
 
+// Ground reaction of the landing gear, body axes, about the centre of mass.
+struct GearOutput {
+  Vec3 f_B = Vec3::Zero();                  // N
+  Vec3 m_B = Vec3::Zero();                  // N m
+  std::array<double, kMaxGear> normal{};    // normal force of each contact point, N (>= 0)
+  std::array<double, kMaxGear> compression{};  // m (0 when off the ground)
+  int on_ground = 0;                        // contact points carrying load (weight on wheels if > 0)
+};
+
 struct Evaluation {
   Geodetic geodetic{};
   AtmosphereSample atmosphere{};
@@ -40,6 +49,7 @@ struct Evaluation {
   Vec3 m_aero_B = Vec3::Zero();    // N m
   Vec3 f_thrust_B = Vec3::Zero();
   Vec3 m_thrust_B = Vec3::Zero();
+  GearOutput gear{};
   std::array<double, kCoefCount> coefficients{};
   Vec3 a_IB_I = Vec3::Zero();      // inertial acceleration of the centre of mass
   Vec3 w_dot_B = Vec3::Zero();
@@ -54,5 +64,15 @@ void derivatives(const AircraftModel& model, const Environment& env, const State
 // Aerodynamic force and moment about the centre of mass, body axes (also used by analyses).
 void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, double rho,
                  double alpha_dot, const Controls& u, Workspace& ws, Evaluation& ev);
+
+// Landing-gear force and moment about the centre of mass (src/dynamics/gear_wrench.cpp). The
+// ground is the plane tangent to the ellipsoid at ground altitude below the CG (exact for a flat
+// Earth; on a round Earth the error is |arm|^2 / (2 R), about 2e-6 m for a 5 m arm).
+//   R_NB        attitude of the body in the local NED at the CG
+//   height_agl  height of the CG above the ground plane, m
+//   v_EB_N      velocity of the CG relative to the Earth (the ground), NED
+//   w_EB_B      angular velocity of the body relative to the Earth, body axes
+void gear_wrench(const AircraftModel& model, const Mat3& R_NB, double height_agl, const Vec3& v_EB_N,
+                 const Vec3& w_EB_B, const Controls& u, GearOutput& out);
 
 }  // namespace fdmkit

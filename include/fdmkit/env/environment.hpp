@@ -11,6 +11,9 @@ struct Environment {
   EarthModel earth;
   Atmosphere atmosphere;
   WindField wind;  // steady wind, shear, gusts, tables; its turbulence spec drives the Simulation
+  // Height of the ground plane above the ellipsoid (MSL), m: where the landing gear touches down.
+  // A Simulation copies Scenario::ground_alt_msl here.
+  double ground_alt_msl = 0.0;
 };
 
 }  // namespace fdmkit

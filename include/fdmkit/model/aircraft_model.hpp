@@ -49,6 +49,28 @@ struct Engine {
   ElectricPropeller prop;
 };
 
+// A landing-gear contact point: a spring and damper normal to the ground, tyre friction in the
+// ground plane (see docs/aircraft-format.md, [[gear]], and src/dynamics/gear_wrench.cpp).
+enum class BrakeGroup { None, Left, Right };
+inline constexpr int kMaxGear = 12;  // contact points per aircraft (fixed-size outputs, no allocation)
+
+struct GearContact {
+  std::string name;
+  Vec3 position_B = Vec3::Zero();  // contact point, strut fully extended, from the body reference origin, m
+  double spring = 0.0;             // N/m
+  double damping = 0.0;            // N s/m while compressing
+  double rebound_damping = 0.0;    // N s/m while extending
+  double static_friction = 0.0;    // side-force coefficient and the friction-circle limit
+  double rolling_friction = 0.0;   // longitudinal coefficient, brakes off
+  BrakeGroup brake = BrakeGroup::None;
+  double brake_friction = 0.0;     // longitudinal coefficient, brake fully on
+  bool steerable = false;
+  double max_steer = 0.0;          // rad
+  double rudder_to_steering = 0.0; // wheel angle per rudder angle (steering = steering_rad + this * rudder)
+  bool retractable = false;        // touches only with gear_frac = 1 (down and locked)
+  double friction_speed = 0.05;    // m/s: v_eps of the regularised Coulomb friction tanh(v / v_eps)
+};
+
 struct ControlLimits {
   // Per control channel: [min, max] in the channel's SI unit.
   std::array<double, 16> lo{};
@@ -62,6 +84,7 @@ struct AircraftModel {
   ReferenceGeometry reference;
   AeroModel aero;
   std::vector<Engine> engines;
+  std::vector<GearContact> gear;  // at most kMaxGear
   ControlLimits limits;
   // Optional DAVE-ML blocks (control law, aero, propulsion); null for native models.
   std::shared_ptr<const DaveMLModel> daveml;

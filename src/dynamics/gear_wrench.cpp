@@ -1,0 +1,98 @@
+// Landing-gear ground reaction: per contact point a spring and damper along the ground normal and
+// tyre friction in the ground plane, summed into a force and a moment about the CG.
+//
+// Friction is Coulomb friction regularised with tanh: F = -mu N tanh(v / v_eps). It is smooth, so
+// RK4 keeps its order, and needs no extra state. Near v = 0 it acts as a viscous damper of
+// coefficient mu N / v_eps, whose time constant on the whole aircraft is v_eps / (mu g): with the
+// default v_eps = 0.05 m/s and mu = 0.8 that is 6.4 ms, stable for RK4 up to dt ~ 17 ms (the
+// real-axis limit |lambda dt| < 2.78). The price is creep: a horizontal force F below the friction
+// limit moves the aircraft at v = v_eps atanh(F / sum mu N) (0.4 mm/s for 3 % of the Navion's
+// thrust on its brakes). A stiff friction spring (bristle model) would hold it exactly but needs
+// two sub-states per wheel and an RK4 step well below its stiff time constant.
+#include <algorithm>
+#include <cmath>
+
+#include "fdmkit/dynamics/derivatives.hpp"
+
+namespace fdmkit {
+namespace {
+
+double brake_fraction(BrakeGroup g, const Controls& u) {
+  switch (g) {
+    case BrakeGroup::None: return 0.0;
+    case BrakeGroup::Left: return std::clamp(u[Control::Brake] + u[Control::BrakeLeft], 0.0, 1.0);
+    case BrakeGroup::Right: return std::clamp(u[Control::Brake] + u[Control::BrakeRight], 0.0, 1.0);
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+void gear_wrench(const AircraftModel& model, const Mat3& R_NB, double height_agl, const Vec3& v_EB_N,
+                 const Vec3& w_EB_B, const Controls& u, GearOutput& out) {
+  out.f_B.setZero();
+  out.m_B.setZero();
+  out.normal.fill(0.0);
+  out.compression.fill(0.0);
+  out.on_ground = 0;
+  const bool gear_down = u[Control::Gear] >= 1.0 - 1e-9;
+  const Mat3 R_BN = R_NB.transpose();
+  const std::size_t n = std::min<std::size_t>(model.gear.size(), kMaxGear);
+  for (std::size_t i = 0; i < n; ++i) {
+    const GearContact& g = model.gear[i];
+    if (g.retractable && !gear_down) continue;
+    const Vec3 arm_B = g.position_B - model.mass.cg_B;
+    const Vec3 arm_N = R_NB * arm_B;
+    const double compression = -(height_agl - arm_N.z());  // contact point below the ground plane
+    if (!(compression > 0.0)) continue;
+    // Velocity of the contact point relative to the ground; its down component compresses.
+    const Vec3 v_N = v_EB_N + R_NB * w_EB_B.cross(arm_B);
+    const double rate = v_N.z();
+    const double c = rate > 0.0 ? g.damping : g.rebound_damping;
+    const double normal = std::max(0.0, g.spring * compression + c * rate);  // the ground never pulls
+    out.compression[i] = compression;
+    if (!(normal > 0.0)) continue;
+    out.normal[i] = normal;
+    ++out.on_ground;
+
+    // Rolling direction: the wheel's heading (body x turned by the steering angle) in the ground plane.
+    double steer = 0.0;
+    if (g.steerable)
+      steer = std::clamp(u[Control::Steering] + g.rudder_to_steering * u[Control::Rudder], -g.max_steer,
+                         g.max_steer);
+    const Vec3 heading_N = R_NB * Vec3(std::cos(steer), std::sin(steer), 0.0);
+    double rx = heading_N.x(), ry = heading_N.y();
+    const double len = std::hypot(rx, ry);
+    if (len > 1e-9) {
+      rx /= len;
+      ry /= len;
+    } else {  // wheel axis vertical (aircraft on its nose or tail): roll along body z projected
+      const Vec3 z_N = R_NB.col(2);
+      const double lz = std::hypot(z_N.x(), z_N.y());
+      rx = lz > 1e-9 ? z_N.x() / lz : 1.0;
+      ry = lz > 1e-9 ? z_N.y() / lz : 0.0;
+    }
+    const double sx = -ry, sy = rx;  // side direction, to the right of the rolling direction
+    const double v_roll = v_N.x() * rx + v_N.y() * ry;
+    const double v_side = v_N.x() * sx + v_N.y() * sy;
+    const double b = brake_fraction(g.brake, u);
+    const double mu_roll = g.rolling_friction + b * (g.brake_friction - g.rolling_friction);
+    double f_roll = -mu_roll * normal * std::tanh(v_roll / g.friction_speed);
+    double f_side = -g.static_friction * normal * std::tanh(v_side / g.friction_speed);
+    // Friction circle: the tyre cannot give more than static_friction * N in any direction.
+    const double limit = std::max(g.static_friction, mu_roll) * normal;
+    const double f_t = std::hypot(f_roll, f_side);
+    if (f_t > limit && f_t > 0.0) {
+      f_roll *= limit / f_t;
+      f_side *= limit / f_t;
+    }
+    const Vec3 f_N(f_roll * rx + f_side * sx, f_roll * ry + f_side * sy, -normal);
+    const Vec3 f_B = R_BN * f_N;
+    // The force acts where the tyre meets the ground: the contact point moved up by the compression.
+    const Vec3 at_B = arm_B + R_BN * Vec3(0.0, 0.0, -compression);
+    out.f_B += f_B;
+    out.m_B += at_B.cross(f_B);
+  }
+}
+
+}  // namespace fdmkit
