@@ -365,7 +365,9 @@ TrimResult trim_scenario(const Scenario& s, const TrimRequest& in, const TrimOpt
   req.lat_rad = s.initial.position.lat;
   req.lon_rad = s.initial.position.lon;
   req.controls = s.base_controls;
-  return trim(*s.aircraft, s.env, req, opt);
+  Environment env = s.env;
+  env.ground_alt_msl = s.ground_alt_msl;  // the Scenario's ground is authoritative (as in Simulation)
+  return trim(*s.aircraft, env, req, opt);
 }
 
 }  // namespace fdmkit
