@@ -38,6 +38,7 @@ void check_command(const CheckArgs& a) {
     j["aero_terms"] = m->aero.terms.size();
     j["aero_tables"] = m->aero.tables.size();
     j["engines"] = m->engines.size();
+    j["gear_contacts"] = m->gear.size();
     j["cl_alpha_per_rad"] = sd.cl_alpha;
     j["cm_alpha_per_rad"] = sd.cm_alpha;
     if (sd.valid) {
@@ -56,6 +57,11 @@ void check_command(const CheckArgs& a) {
                            r.chord, AR);
   std::cout << fmt::format("  aerodynamics    {} terms, {} tables; engines: {}\n", m->aero.terms.size(),
                            m->aero.tables.size(), m->engines.size());
+  if (!m->gear.empty()) {
+    std::string names;
+    for (const auto& g : m->gear) names += (names.empty() ? "" : ", ") + g.name;
+    std::cout << fmt::format("  landing gear    {} contact points: {}\n", m->gear.size(), names);
+  }
   std::cout << fmt::format("  lift slope      CL_alpha = {:.4f} /rad (alpha 0, Mach 0.2, sea level)\n", sd.cl_alpha);
   if (sd.valid)
     std::cout << fmt::format("  static margin   {:.3f} chords (Cm_alpha {:.4f} /rad), neutral point x = {:.4g} m\n",

@@ -50,6 +50,22 @@ TEST(AnalysisCli, TrimPrintsOneJsonObjectAndWritesOut) {
   std::filesystem::remove(out);
 }
 
+// At rest on the ground: the strut loads carry the weight (the file's 85.40373 slug at the
+// scenario's 9.80665 m/s^2) and split by moments about the CG (nose 0.35 / 2.15 of it, level).
+TEST(AnalysisCli, TrimOnTheGroundReportsTheStrutLoads) {
+  const auto j = run_json("trim " + kDir + "/scenarios/navion_ground.toml");
+  ASSERT_TRUE(j["trim"]["converged"].get<bool>()) << j.dump();
+  const auto& gear = j["trim"]["ground"]["gear"];
+  ASSERT_EQ(gear.size(), 3u);
+  const double W = 85.40373 * 14.593902937206364 * 9.80665;
+  double sum = 0.0;
+  for (const auto& g : gear) sum += g["normal_n"].get<double>();
+  EXPECT_NEAR(sum, W, 1e-6 * W);
+  EXPECT_EQ(gear[0]["name"], "nose");
+  EXPECT_NEAR(gear[0]["normal_n"].get<double>(), W * 0.35 / 2.15, 0.01 * W * 0.35 / 2.15);
+  EXPECT_NEAR(gear[0]["compression_m"].get<double>(), W * 0.35 / 2.15 / 25000.0, 0.01 * W * 0.35 / 2.15 / 25000.0);
+}
+
 TEST(AnalysisCli, LinearizeAndModes) {
   const auto lin = run_json("linearize " + kDir + "/scenarios/navion_trim.toml --subset longitudinal --tf elevator_rad:theta_rad");
   EXPECT_EQ(lin["model"]["states"].size(), 4u);
