@@ -6,7 +6,7 @@
 // coefficient mu N / v_eps, whose time constant on the whole aircraft is v_eps / (mu g): with the
 // default v_eps = 0.05 m/s and mu = 0.8 that is 6.4 ms, stable for RK4 up to dt ~ 17 ms (the
 // real-axis limit |lambda dt| < 2.78). The price is creep: a horizontal force F below the friction
-// limit moves the aircraft at v = v_eps atanh(F / sum mu N) (0.4 mm/s for 3 % of the Navion's
+// limit moves the aircraft at v = v_eps atanh(F / sum mu N) (0.7 mm/s for 3 % of the Navion's
 // thrust on its brakes). A stiff friction spring (bristle model) would hold it exactly but needs
 // two sub-states per wheel and an RK4 step well below its stiff time constant.
 #include <algorithm>

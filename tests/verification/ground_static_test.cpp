@@ -145,6 +145,7 @@ TEST(GroundStatic, ThrustOnTheBrakesCreepsAtTheRegularisedFrictionSpeed) {
   // The thrust moment moves a little load between the nose and the mains (0.3 %): 2 % on the creep.
   EXPECT_NEAR(t.creep_speed_mps, creep, 0.02 * creep);
   EXPECT_LT(t.creep_speed_mps, 1e-3);
+  std::printf("creep on the brakes at 3 %% thrust: %.3e m/s (closed form %.3e m/s)\n", t.creep_speed_mps, creep);
 }
 
 // Starts 2 cm above the trimmed height rolling at 0.5 m/s, brakes on, 3 % ("idle") thrust.
