@@ -1,5 +1,6 @@
-// `fdmkit perf SUBCOMMAND PARAMS.toml [options] [--json] [--plot FILE.png]`: point-mass
-// performance from a parameter set (include/fdmkit/analysis/performance/). Each subcommand
+// `fdmkit perf SUBCOMMAND (PARAMS.toml | AIRCRAFT.toml) [options] [--json] [--plot FILE.png]`:
+// point-mass performance from a parameter set (route 1b) or from a full aircraft model (route
+// 1a, aircraft_performance.hpp); the file's top-level keys tell which. Each subcommand
 // prints a table, or one JSON object with --json; --plot hands the same JSON to
 // python/fdmkit/perf_plots.py, which draws the textbook diagram with matplotlib.
 #include <fmt/core.h>
@@ -14,12 +15,15 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "command_registry.hpp"
+#include "fdmkit/analysis/performance/aircraft_performance.hpp"
 #include "fdmkit/analysis/performance/performance.hpp"
+#include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/math/units.hpp"
 
@@ -43,16 +47,20 @@ struct Common {
   double alt_m = kNaN;
   double temperature_offset_k = 0;
   int points = 200;
+  // Overrides of the file's limits (both routes).
+  double n_pos = kNaN, n_neg = kNaN, v_c = kNaN, v_d = kNaN;
 };
 
 struct Context {
   perf::PerformanceModel model;
   fdmkit::Atmosphere atm;
   double weight_n;
+  std::optional<perf::AircraftPerformanceInfo> aircraft;  // route (1a) only
 };
 
 void add_common(CLI::App* sub, Common& c, bool altitude) {
-  sub->add_option("params", c.params, "performance parameter file (TOML), e.g. aircraft/perf/jet_transport.toml")
+  sub->add_option("params", c.params,
+                  "performance parameter file (aircraft/perf/*.toml) or aircraft file (aircraft/*.toml)")
       ->required();
   sub->add_flag("--json", c.json, "print one JSON object instead of tables");
   sub->add_option("--plot", c.plot, "write the diagram to this PNG file (matplotlib)");
@@ -61,14 +69,65 @@ void add_common(CLI::App* sub, Common& c, bool altitude) {
   sub->add_option("--temperature-offset-k", c.temperature_offset_k,
                   "sea-level temperature offset from the standard day, K")->capture_default_str();
   sub->add_option("--points", c.points, "speeds in each curve")->capture_default_str();
+  sub->add_option("--limit-load-factor-positive", c.n_pos, "override the positive limit load factor");
+  sub->add_option("--limit-load-factor-negative", c.n_neg, "override the negative limit load factor");
+  sub->add_option("--max-speed-mps", c.v_c, "override V_C, the design cruise / maximum speed, TAS m/s");
+  sub->add_option("--max-dive-speed-mps", c.v_d, "override V_D, the design dive speed, TAS m/s");
 }
 
+void print_aircraft_preamble(const Context& ctx);
+
 Context load(const Common& c) {
-  perf::PerformanceModel m = perf::load_performance_model(c.params);
-  const double w = std::isnan(c.weight_n) ? m.weight_n : c.weight_n;
-  if (!(w > 0)) throw fdmkit::ModelError("", 0, "--weight-n", "expected a weight > 0 N");
+  const fdmkit::Atmosphere atm(c.temperature_offset_k);
+  Context ctx{{}, atm, 0.0, std::nullopt};
+  const toml::table t = fdmkit::parse_toml_file(c.params);
+  if (perf::performance_file_kind(t, c.params) == perf::PerformanceFileKind::aircraft) {
+    perf::AircraftPerformance ap = perf::load_aircraft_performance(c.params, atm);
+    ctx.model = std::move(ap.model);
+    ctx.aircraft = std::move(ap.info);
+  } else {
+    ctx.model = perf::load_performance_model(c.params);
+  }
+  perf::PerformanceModel& m = ctx.model;
+  if (!std::isnan(c.n_pos)) m.limit_load_factor_positive = c.n_pos;
+  if (!std::isnan(c.n_neg)) m.limit_load_factor_negative = c.n_neg;
+  if (!std::isnan(c.v_c)) {
+    // V_D follows a new V_C unless given too (it may have defaulted to 1.25 V_C).
+    if (std::isnan(c.v_d) && m.max_dive_speed_mps < c.v_c) m.max_dive_speed_mps = 1.25 * c.v_c;
+    m.max_speed_mps = c.v_c;
+  }
+  if (!std::isnan(c.v_d)) m.max_dive_speed_mps = c.v_d;
+  if (!std::isnan(c.n_pos) || !std::isnan(c.n_neg) || !std::isnan(c.v_c) || !std::isnan(c.v_d)) perf::validate(m);
+  ctx.weight_n = std::isnan(c.weight_n) ? m.weight_n : c.weight_n;
+  if (!(ctx.weight_n > 0)) throw fdmkit::ModelError("", 0, "--weight-n", "expected a weight > 0 N");
   if (c.points < 2 || c.points > 100000) throw fdmkit::ModelError("", 0, "--points", "expected 2 to 100000");
-  return {std::move(m), fdmkit::Atmosphere(c.temperature_offset_k), w};
+  if (!c.json) print_aircraft_preamble(ctx);
+  return ctx;
+}
+
+// What route (1a) took from the aircraft model, for the JSON header and the table's preamble.
+json aircraft_json(const perf::AircraftPerformanceInfo& a) {
+  return {{"route", "aircraft model (1a)"},
+          {"mass_kg", a.mass_kg}, {"wing_area_m2", a.wing_area_m2}, {"span_m", a.span_m},
+          {"cl_max_trimmed", a.cl_max_model}, {"cl_max_alpha_deg", to_deg(a.cl_max_alpha_rad)},
+          {"cl_max_limited_by", perf::to_string(a.cl_max_limited_by)}, {"cl_max_overridden", a.cl_max_overridden},
+          {"cl_min_trimmed", a.cl_min_model}, {"cl_min_alpha_deg", to_deg(a.cl_min_alpha_rad)},
+          {"cl_min_limited_by", perf::to_string(a.cl_min_limited_by)}, {"cl_min_overridden", a.cl_min_overridden},
+          {"parabolic_fit", {{"cd0", a.cd0_fit}, {"k", a.k_fit}, {"rms", a.fit_rms}}},
+          {"polar_depends_on_mach_alt", a.polar_depends_on_mach_alt}, {"polar_nodes", a.polar_nodes},
+          {"polar_mach", a.polar_mach}, {"polar_alt_m", a.polar_alt_m},
+          {"engine", a.engine_description}, {"fuel_flow_available", a.fuel_flow_available},
+          {"notes", a.notes}};
+}
+
+void print_aircraft_preamble(const Context& ctx) {
+  if (!ctx.aircraft) return;
+  const auto& a = *ctx.aircraft;
+  fmt::print("From the aircraft model {}: trimmed CLmax {:.4g} at alpha {:.3g} deg ({}), CLmin {:.4g} ({}); {}\n",
+             a.aircraft_file, a.cl_max_model, to_deg(a.cl_max_alpha_rad), perf::to_string(a.cl_max_limited_by),
+             a.cl_min_model, perf::to_string(a.cl_min_limited_by), a.engine_description);
+  for (const auto& n : a.notes) fmt::print("  note: {}\n", n);
+  fmt::print("\n");
 }
 
 double altitude(const Common& c, double fallback = 0.0) { return std::isnan(c.alt_m) ? fallback : c.alt_m; }
@@ -83,10 +142,12 @@ const char* engine_name(perf::EngineKind k) {
 }
 
 json header(const std::string& command, const Context& ctx, const Common& c) {
-  return {{"command", "perf " + command},
-          {"model", {{"name", ctx.model.name}, {"file", c.params}, {"engine", engine_name(ctx.model.propulsion.kind)}}},
-          {"weight_n", ctx.weight_n},
-          {"temperature_offset_k", c.temperature_offset_k}};
+  json j = {{"command", "perf " + command},
+            {"model", {{"name", ctx.model.name}, {"file", c.params}, {"engine", engine_name(ctx.model.propulsion.kind)}}},
+            {"weight_n", ctx.weight_n},
+            {"temperature_offset_k", c.temperature_offset_k}};
+  if (ctx.aircraft) j["model"]["from_aircraft"] = aircraft_json(*ctx.aircraft);
+  return j;
 }
 
 // Runs the plotting script on the JSON; argv passed directly, no shell.
@@ -372,6 +433,22 @@ void cruise_command(CLI::App* perf_app, const std::string& name) {
   sub->callback([=] {
     Context ctx = load(*c);
     const double h = altitude(*c, ctx.model.cruise_altitude_m);
+    if (ctx.aircraft && !ctx.model.has_fuel_consumption()) {
+      // Route (1a) without a fuel flow: say so instead of inventing one.
+      const std::string why = ctx.aircraft->engine_description +
+                              ": the model gives no fuel flow, so " + name + " is not available. An electric "
+                              "aircraft needs a battery model (fdmkit has none); for a fuel-burning engine give "
+                              "tsfc_kg_per_n_s (jet) or psfc_kg_per_w_s with propeller_efficiency, and "
+                              "fuel_mass_kg, in the aircraft file's [performance] section";
+      json j = header(name, ctx, *c);
+      j["alt_m"] = h;
+      j["available"] = false;
+      j["reason"] = why;
+      if (c->json) std::cout << j.dump(2) << "\n";
+      else fmt::print("{} not available: {}\n", range ? "Range" : "Endurance", why);
+      if (!c->plot.empty()) std::cerr << "perf " << name << ": no plot written (" << name << " not available)\n";
+      return;
+    }
     const perf::CruiseSpeeds cs = perf::best_cruise_speeds(ctx.model, ctx.atm, h, ctx.weight_n);
     perf::CruiseOptions o;
     o.alt_m = h;
@@ -385,6 +462,9 @@ void cruise_command(CLI::App* perf_app, const std::string& name) {
     const auto& hist = r.history;
     json j = header(name, ctx, *c);
     j["alt_m"] = h;
+    j["available"] = true;
+    if (ctx.aircraft)
+      j["closed_form_basis"] = "least-squares parabola CD0 + k CL^2 fitted to the trimmed polar (see model.from_aircraft)";
     j["schedule"] = perf::to_string(r.schedule);
     j["dt_s"] = o.dt_s;
     j["result"] = {{"start_weight_n", r.start_weight_n}, {"end_weight_n", r.end_weight_n},

@@ -252,6 +252,13 @@ void validate_mass_properties(const MassProperties& m, const std::string& file, 
 }
 
 AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& file) {
+  // [performance] is read (and checked) by the performance analyses, not by the simulation
+  // model: src/analysis/performance/aircraft_performance.cpp.
+  if (table.contains("performance")) {
+    toml::table rest = table;
+    rest.erase("performance");
+    return compile_aircraft(rest, file);
+  }
   // DAVE-ML blocks first; that reader compiles the native sections through here again.
   if (table.contains("daveml")) return compile_daveml_aircraft(table, file);
   auto model = std::make_shared<AircraftModel>();
