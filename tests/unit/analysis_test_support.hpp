@@ -48,9 +48,10 @@ inline double cl(double a, double de) {
 inline double cd(double a, double de) { return kCD0 + kCDa * a + kCDde * de; }
 
 // Thrust of the motor and propeller (aerosonde.md, "Propulsion").
-inline double thrust(double rho, double va, double throttle) {
+// KV defaults to the value aerosonde.md states (60 / (2 pi 145) rounded to 0.065856).
+inline double thrust(double rho, double va, double throttle, double KV = 0.065856) {
   constexpr double pi = std::numbers::pi;
-  const double D = 0.508, KV = 0.065856, KQ = KV, R = 0.042, i0 = 1.5;  // KV as aerosonde.md states it
+  const double D = 0.508, KQ = KV, R = 0.042, i0 = 1.5;
   const double CT0 = 0.09357, CT1 = -0.06044, CT2 = -0.1079;
   const double CQ0 = 0.005230, CQ1 = 0.004970, CQ2 = -0.01664;
   const double vin = 44.4 * throttle;
