@@ -23,6 +23,7 @@
 #include "command_registry.hpp"
 #include "fdmkit/analysis/performance/aircraft_performance.hpp"
 #include "fdmkit/analysis/performance/performance.hpp"
+#include "fdmkit/analysis/performance/point_mass_scenario.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/math/units.hpp"
@@ -845,8 +846,89 @@ void ceiling_command(CLI::App* perf_app) {
   });
 }
 
+// ---------------------------------------------------------------- point-mass simulation
+
+void simulate_command(CLI::App* perf_app) {
+  auto c = std::make_shared<Common>();
+  auto* sub = perf_app->add_subcommand("simulate", "run a 2-D point-mass scenario (model = \"point_mass\", scenarios/perf/)");
+  sub->add_option("scenario", c->params, "point-mass scenario (TOML), e.g. scenarios/perf/jet_climb.toml")->required();
+  sub->add_flag("--json", c->json, "print one JSON object (summary and history) instead of tables");
+  sub->add_option("--plot", c->plot, "write the time histories to this PNG file (matplotlib)");
+  auto csv = std::make_shared<std::string>();
+  sub->add_option("--csv", *csv, "write the history to this CSV file (default: the scenario's [output] csv)");
+  sub->callback([c, csv] {
+    const perf::PointMassScenario s = perf::load_point_mass_scenario(c->params);
+    const perf::PointMassScenarioRun r = perf::run_point_mass_scenario(s);
+    const std::string csv_path = csv->empty() ? s.csv : *csv;
+    if (!csv_path.empty()) {
+      std::ofstream f(csv_path);
+      if (!f) throw fdmkit::RunError("perf simulate: cannot write " + csv_path);
+      perf::write_point_mass_csv(r, f);
+    }
+    const auto& rec = r.records;
+    const auto& last = rec.back();
+    auto mm = [&](auto f) {
+      double lo = f(rec.front()), hi = lo;
+      for (const auto& x : rec) { lo = std::min(lo, f(x)); hi = std::max(hi, f(x)); }
+      return std::pair{lo, hi};
+    };
+    const auto [v_lo, v_hi] = mm([](const auto& x) { return x.tas_mps; });
+    const auto [h_lo, h_hi] = mm([](const auto& x) { return x.alt_m; });
+    const auto [roc_lo, roc_hi] = mm([](const auto& x) { return x.rate_of_climb_mps; });
+    // History for the plot: at most about 2000 rows (first and last kept).
+    const size_t stride = rec.size() > 2000 ? (rec.size() + 1998) / 1999 : 1;
+    std::vector<perf::PointMassRecord> h;
+    for (size_t i = 0; i < rec.size(); i += stride) h.push_back(rec[i]);
+    if (h.back().time_s != last.time_s) h.push_back(last);
+    json j = {{"command", "perf simulate"},
+              {"scenario", {{"file", c->params}, {"name", s.name}, {"duration_s", s.duration_s}, {"dt_s", s.dt_s}}},
+              {"model", {{"name", s.model.name}, {"file", s.model_file}, {"engine", engine_name(s.model.propulsion.kind)}}},
+              {"weight_n", s.initial.mass * fdmkit::units::kStandardGravity},
+              {"temperature_offset_k", s.temperature_offset_k},
+              {"csv", csv_path}};
+    if (s.aircraft) j["model"]["from_aircraft"] = aircraft_json(*s.aircraft);
+    auto state = [](const perf::PointMassRecord& x) {
+      return json{{"time_s", x.time_s}, {"tas_mps", x.tas_mps}, {"gamma_deg", to_deg(x.gamma_rad)}, {"x_m", x.x_m},
+                  {"alt_m", x.alt_m}, {"mass_kg", x.mass_kg}, {"thrust_n", x.thrust_n}, {"cl", x.cl}, {"cd", x.cd},
+                  {"rate_of_climb_mps", x.rate_of_climb_mps}, {"load_factor", x.load_factor}, {"mach", x.mach}};
+    };
+    j["summary"] = {{"initial", state(rec.front())}, {"final", state(last)},
+                    {"min_tas_mps", v_lo}, {"max_tas_mps", v_hi}, {"min_alt_m", h_lo}, {"max_alt_m", h_hi},
+                    {"min_rate_of_climb_mps", roc_lo}, {"max_rate_of_climb_mps", roc_hi},
+                    {"distance_m", last.x_m - rec.front().x_m}, {"fuel_burnt_kg", rec.front().mass_kg - last.mass_kg},
+                    {"reached_stop_altitude", r.reached_stop_altitude}, {"ended_early", r.ended_early},
+                    {"stalled", r.stalled}, {"records", rec.size()}};
+    j["history"] = {{"time_s", column(h, [](auto& x) { return x.time_s; })},
+                    {"tas_mps", column(h, [](auto& x) { return x.tas_mps; })},
+                    {"gamma_deg", column(h, [](auto& x) { return to_deg(x.gamma_rad); })},
+                    {"x_m", column(h, [](auto& x) { return x.x_m; })},
+                    {"alt_m", column(h, [](auto& x) { return x.alt_m; })},
+                    {"mass_kg", column(h, [](auto& x) { return x.mass_kg; })},
+                    {"thrust_n", column(h, [](auto& x) { return x.thrust_n; })},
+                    {"drag_n", column(h, [](auto& x) { return x.drag_n; })},
+                    {"cl", column(h, [](auto& x) { return x.cl; })},
+                    {"rate_of_climb_mps", column(h, [](auto& x) { return x.rate_of_climb_mps; })}};
+    emit(*c, "simulate", j, [&] {
+      fmt::print("Point-mass run {} ({}), {} s in steps of {} s\n\n", s.name, s.model.name, s.duration_s, s.dt_s);
+      table({"time_s", "tas_mps", "gamma_deg", "x_m", "alt_m", "thrust_n", "cl", "roc_mps"},
+            {j["history"]["time_s"], j["history"]["tas_mps"], j["history"]["gamma_deg"], j["history"]["x_m"],
+             j["history"]["alt_m"], j["history"]["thrust_n"], j["history"]["cl"], j["history"]["rate_of_climb_mps"]});
+      fmt::print("\n");
+      line("final speed", last.tas_mps, "m/s");
+      line("final flight-path angle", to_deg(last.gamma_rad), "deg");
+      line("final altitude", last.alt_m, "m");
+      line("distance", last.x_m - rec.front().x_m, "m");
+      line("fuel burnt", rec.front().mass_kg - last.mass_kg, "kg");
+      if (r.reached_stop_altitude) fmt::print("  stopped on reaching the stop altitude\n");
+      if (r.ended_early) fmt::print("  warning: the speed fell to zero (tail slide), outside the point-mass model\n");
+      if (r.stalled) fmt::print("  warning: CL above CLmax on part of the run\n");
+      if (!csv_path.empty()) fmt::print("  history written to {}\n", csv_path);
+    });
+  });
+}
+
 fdmkit::cli::RegisterCommand reg{"perf", [](CLI::App& app) {
-  auto* perf_app = app.add_subcommand("perf", "point-mass performance from a parameter set (aircraft/perf/*.toml)");
+  auto* perf_app = app.add_subcommand("perf", "point-mass performance from a parameter set (aircraft/perf/*.toml) or an aircraft file");
   perf_app->require_subcommand(1);
   level_curve_command(perf_app, "thrust-curve", false);
   level_curve_command(perf_app, "power-curve", true);
@@ -860,6 +942,7 @@ fdmkit::cli::RegisterCommand reg{"perf", [](CLI::App& app) {
   vn_command(perf_app);
   climb_command(perf_app);
   ceiling_command(perf_app);
+  simulate_command(perf_app);
 }};
 
 }  // namespace

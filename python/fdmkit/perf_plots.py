@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 perf_plots.py KIND DATA.json OUT.png
 
 KIND is the perf subcommand (thrust-curve, power-curve, stall, ld, range, endurance, glide,
-turn, pullup, vn, climb, ceiling); DATA.json is the object that subcommand prints with --json.
+turn, pullup, vn, climb, ceiling, simulate); DATA.json is the object that subcommand prints with --json.
 Only matplotlib's Agg backend is used, so no display is needed.
 """
 import json
@@ -485,10 +485,66 @@ def ceiling(d, out):
     save(fig, out)
 
 
+def simulate(d, out):
+    """Point-mass run: trajectory, speed, flight-path angle and controls against time."""
+    h, s = d["history"], d["summary"]
+    t = h["time_s"]
+    fig, axs = plt.subplots(2, 2, figsize=(10.0, 7.4), dpi=130)
+    fig.suptitle(f"Point-mass simulation: {d['scenario']['name']}", fontsize=12)
+    fig.text(0.5, 0.005, f"{d['model']['name']}: initial W = {d['weight_n']:,.0f} N, "
+             f"dt = {d['scenario']['dt_s']:g} s", ha="center", va="bottom", fontsize=8.5, color=GREY)
+    ax = axs[0][0]
+    ax.plot([x / 1e3 for x in h["x_m"]], h["alt_m"], color=INK, linewidth=2, label="flight path")
+    ax.plot([h["x_m"][0] / 1e3], [h["alt_m"][0]], "o", color=INK, markeredgecolor="k", label="start")
+    ax.plot([h["x_m"][-1] / 1e3], [h["alt_m"][-1]], "s", color=AVAIL, markeredgecolor="k", label="end")
+    ax.set_xlabel("Horizontal distance (km)")
+    ax.set_ylabel("Geometric altitude (m)")
+    ax.set_title("Trajectory", fontsize=10)
+    ax.legend(fontsize=8, loc="best")
+    ax = axs[0][1]
+    ax.plot(t, h["tas_mps"], color=INK, linewidth=2, label="true airspeed")
+    ax.set_xlabel("Time (s)")
+    ax.set_ylabel("True airspeed (m/s)")
+    ax2 = ax.twinx()
+    ax2.plot(t, h["rate_of_climb_mps"], color=GUST, linewidth=1.4, linestyle="--", label="rate of climb")
+    ax2.set_ylabel("Rate of climb (m/s)", color=GUST)
+    ax.set_title("Speed and rate of climb", fontsize=10)
+    lines = ax.get_lines() + ax2.get_lines()
+    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="best")
+    ax = axs[1][0]
+    ax.plot(t, h["gamma_deg"], color=INK, linewidth=2, label="flight-path angle $\\gamma$")
+    ax.axhline(0, color="k", linewidth=0.6)
+    ax.set_xlabel("Time (s)")
+    ax.set_ylabel("Flight-path angle (deg)")
+    ax.set_title("Flight-path angle", fontsize=10)
+    ax.legend(fontsize=8, loc="best")
+    ax = axs[1][1]
+    ax.plot(t, [x / 1e3 for x in h["thrust_n"]], color=AVAIL, linewidth=2, label="thrust")
+    ax.plot(t, [x / 1e3 for x in h["drag_n"]], color=INK, linewidth=1.5, linestyle="--", label="drag")
+    ax.set_xlabel("Time (s)")
+    ax.set_ylabel("Force (kN)")
+    ax3 = ax.twinx()
+    ax3.plot(t, h["cl"], color=GREY, linewidth=1.2, linestyle=":", label="$C_L$")
+    ax3.set_ylabel("Lift coefficient $C_L$", color=GREY)
+    ax.set_title("Controls and drag", fontsize=10)
+    lines = ax.get_lines() + ax3.get_lines()
+    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="best")
+    for row in axs:
+        for a in row:
+            a.grid(True, color="0.88", linewidth=0.7)
+            a.set_axisbelow(True)
+    fin = s["final"]
+    axs[0][0].annotate(f"end: {fin['alt_m']:,.0f} m after {fin['x_m'] / 1e3:,.1f} km",
+                       (h["x_m"][-1] / 1e3, h["alt_m"][-1]), textcoords="offset points",
+                       xytext=(-10, -16), fontsize=8, ha="right")
+    fig.tight_layout(rect=(0, 0.03, 1, 0.96))
+    save(fig, out)
+
+
 KINDS = {
     "thrust-curve": thrust_curve, "power-curve": power_curve, "stall": stall, "ld": ld,
     "range": range_plot, "endurance": endurance_plot, "glide": glide, "turn": turn,
-    "pullup": pullup, "vn": vn, "climb": climb, "ceiling": ceiling,
+    "pullup": pullup, "vn": vn, "climb": climb, "ceiling": ceiling, "simulate": simulate,
 }
 
 

@@ -28,7 +28,8 @@ PointMassDerivative point_mass_derivatives(const PerformanceModel& m, const Atmo
   const double qs = 0.5 * air.density * x.v * x.v * m.wing_area_m2;
   const double lift = qs * u.cl;
   const double drag = qs * m.drag_coefficient(u.cl, x.v, x.h);
-  const bool fuel_left = x.mass * g0 > m.zero_fuel_weight_n();
+  // An engine without a fuel consumption (electric, or none given) never runs dry.
+  const bool fuel_left = !m.has_fuel_consumption() || x.mass * g0 > m.zero_fuel_weight_n();
   const double thrust = fuel_left ? u.thrust_n : 0.0;
   PointMassDerivative d;
   d.v_dot = (thrust - drag) / x.mass - g0 * std::sin(x.gamma);

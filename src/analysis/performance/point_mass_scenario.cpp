@@ -178,7 +178,12 @@ PointMassScenarioRun run_point_mass_scenario(const PointMassScenario& s) {
                                                s.stop_at_alt_m.value_or(-1e9), s.record_every);
   PointMassScenarioRun r;
   r.reached_stop_altitude = run.reached_ground;
-  for (const PointMassSample& p : run.samples) {
+  for (const PointMassSample& sample_at : run.samples) {
+    // Outputs at the recorded state: the controls there (the run holds each step's controls
+    // from its start), with no thrust once a fuel-burning engine has run dry.
+    PointMassSample p = sample_at;
+    p.u = sch.at(m, atm, p.t_s, p.x);
+    if (m.has_fuel_consumption() && !(p.x.mass * kG0 > m.zero_fuel_weight_n())) p.u.thrust_n = 0;
     const AtmosphereSample a = atm.at_geometric(p.x.h);
     const double q = 0.5 * a.density * p.x.v * p.x.v, qs = q * m.wing_area_m2;
     const double cd = m.drag_coefficient(p.u.cl, p.x.v, p.x.h);

@@ -5,7 +5,8 @@
 //   dx/dt = V cos(gamma),  dh/dt = V sin(gamma),  dm/dt = -fuel flow(T, V, h)
 // with L = q S CL, D = q S CD(CL), flat Earth, still air, g = 9.80665 m/s^2. The controls are
 // thrust and CL (cl_from_alpha converts an angle of attack). Once the mass reaches the
-// zero-fuel mass the engine has no fuel: thrust and fuel flow are zero.
+// zero-fuel mass the engine has no fuel: thrust and fuel flow are zero (a model without a fuel
+// consumption, such as an electric aircraft, keeps its thrust).
 #include <functional>
 #include <vector>
 
