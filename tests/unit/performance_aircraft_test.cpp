@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <toml++/toml.h>
 
 #include "analysis_test_support.hpp"
@@ -228,6 +230,52 @@ TEST(PerformanceAircraft, FileKindAndBadPerformanceKeys) {
   }
   const toml::table t2 = parse_toml_string(std::string(kParabolic) + "engine = \"rocket\"\n", "bad.toml");
   EXPECT_THROW(read_performance_section(t2, "bad.toml"), ModelError);
+}
+
+}  // namespace
+
+namespace {
+
+// The parabolic test aircraft with a Mach-dependent drag term and a flap: the tables then
+// span the Mach-altitude grid, and the flap setting adds CL_flap delta_f to the elevator-limited
+// CLmax (the flap changes neither the pitching moment nor the stall blend here).
+std::string with_mach_and_flap() {
+  std::string s = kParabolic;
+  auto insert_after = [&](const std::string& anchor, const std::string& text) {
+    const auto at = s.find(anchor);
+    if (at == std::string::npos) throw std::runtime_error("anchor " + anchor);
+    s.insert(at + anchor.size(), text);
+  };
+  insert_after("CD_elevator_per_rad = 0.0135\n", "CD_mach_per_mach = 0.1\nCL_flap_per_rad = 0.5\n");
+  insert_after("elevator_limits_deg = [-30.0, 30.0]\n", "flap_limits_deg = [0.0, 40.0]\n");
+  return s;
+}
+
+TEST(PerformanceAircraft, MachDependentDragIsTabulatedOverMachAndFlapsRaiseCLmax) {
+  const toml::table t = parse_toml_string(with_mach_and_flap(), "mach.toml");
+  const Atmosphere atm;
+  const AircraftPerformance p =
+      performance_from_aircraft(compile_aircraft(t, "mach.toml"), atm, read_performance_section(t, "mach.toml"));
+  EXPECT_TRUE(p.info.polar_depends_on_mach_alt);
+  const double den = as::kCmde - as::kCma * as::kCLde / as::kCLa;
+  const double d0 = (-as::kCm0 + as::kCma * as::kCL0 / as::kCLa) / den, d1 = (-as::kCma / as::kCLa) / den;
+  const double k = 1.0 / (M_PI * 0.9 * (2.8956 * 2.8956 / 0.55));
+  for (double h : {0.0, 3000.0, 11000.0}) {
+    for (double v : {20.0, 60.0, 133.0}) {
+      const double mach = v / atm.at_geometric(h).sound_speed;
+      for (double cl : {0.1, 0.6}) {
+        // Linear in Mach, so the bilinear interpolation between grid nodes is exact.
+        const double cd = 0.02 + as::kCDde * (d0 + d1 * cl) + k * cl * cl + 0.1 * mach;
+        EXPECT_NEAR(p.model.drag_coefficient(cl, v, h), cd, 1e-9) << h << " m, " << v << " m/s, CL " << cl;
+      }
+    }
+  }
+  const double de_lim = units::deg(-30.0);
+  const double cl_clean = as::cl(-(as::kCm0 + as::kCmde * de_lim) / as::kCma, de_lim);
+  EXPECT_NEAR(p.model.cl_max, cl_clean, 1e-9);
+  ASSERT_EQ(p.model.flaps.size(), 2u);  // half and full flap limit
+  EXPECT_NEAR(p.model.flaps[0].cl_max, cl_clean + 0.5 * units::deg(20.0), 1e-9);
+  EXPECT_NEAR(p.model.flaps[1].cl_max, cl_clean + 0.5 * units::deg(40.0), 1e-9);
 }
 
 }  // namespace
