@@ -12,6 +12,7 @@
 
 #include "analysis_test_support.hpp"
 #include "fdmkit/analysis/performance/aircraft_performance.hpp"
+#include "fdmkit/analysis/performance/range_endurance.hpp"
 #include "fdmkit/analysis/performance/steady_flight.hpp"
 #include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
@@ -276,6 +277,36 @@ TEST(PerformanceAircraft, MachDependentDragIsTabulatedOverMachAndFlapsRaiseCLmax
   ASSERT_EQ(p.model.flaps.size(), 2u);  // half and full flap limit
   EXPECT_NEAR(p.model.flaps[0].cl_max, cl_clean + 0.5 * units::deg(20.0), 1e-9);
   EXPECT_NEAR(p.model.flaps[1].cl_max, cl_clean + 0.5 * units::deg(40.0), 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PerformanceAircraft, FuelFromThePerformanceSectionGivesBreguetRangeAtConstantCL) {
+  // A propeller engine with a constant PSFC added in [performance]: at constant CL the lift-to-
+  // drag ratio is constant, so the integrated range is Breguet's eta / (g psfc) (L/D) ln(W0/W1)
+  // with the trimmed polar's L/D (computed here by hand), whatever the polar's shape.
+  const std::string text = std::string(kParabolic) +
+                           "engine = \"propeller\"\npsfc_kg_per_w_s = 8.0e-8\npropeller_efficiency = 0.8\n"
+                           "fuel_mass_kg = 2.0\n";
+  const toml::table t = parse_toml_string(text, "fuel.toml");
+  const Atmosphere atm;
+  const AircraftPerformance p =
+      performance_from_aircraft(compile_aircraft(t, "fuel.toml"), atm, read_performance_section(t, "fuel.toml"));
+  ASSERT_TRUE(p.model.has_fuel_consumption());
+  CruiseOptions o;
+  o.alt_m = 1000.0;
+  o.cl = 0.7;
+  o.dt_s = 10.0;
+  const CruiseResult r = cruise(p.model, atm, o);
+  const double den = as::kCmde - as::kCma * as::kCLde / as::kCLa;
+  const double d0 = (-as::kCm0 + as::kCma * as::kCL0 / as::kCLa) / den, d1 = (-as::kCma / as::kCLa) / den;
+  const double k = 1.0 / (M_PI * 0.9 * (2.8956 * 2.8956 / 0.55));
+  const double cd = 0.02 + as::kCDde * (d0 + d1 * 0.7) + k * 0.7 * 0.7;
+  const double w0 = 11.0 * g0, w1 = 9.0 * g0;
+  const double breguet = 0.8 / (g0 * 8.0e-8) * (0.7 / cd) * std::log(w0 / w1);
+  EXPECT_NEAR(r.integrated_range_m, breguet, 1e-6 * breguet);
 }
 
 }  // namespace
