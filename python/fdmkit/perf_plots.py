@@ -186,7 +186,9 @@ def stall(d, out):
 def ld(d, out):
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 5.2), dpi=130)
     p = d["polar"]
-    a1.plot(p["cd"], p["cl"], color=INK, linewidth=2, label="drag polar $C_D = C_{D0} + k C_L^2$")
+    polar_label = ("drag polar of the aircraft model, trimmed in pitch" if "from_aircraft" in d["model"]
+                   else "drag polar $C_D = C_{D0} + k C_L^2$")
+    a1.plot(p["cd"], p["cl"], color=INK, linewidth=2, label=polar_label)
     e = d["lift_to_drag_max"]
     a1.plot([0, e["cd"] * 1.8], [0, e["cl"] * 1.8], color=GREY, linestyle="-.", linewidth=1,
             label="tangent from origin: $(L/D)_{max}$")

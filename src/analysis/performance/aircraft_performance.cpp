@@ -470,6 +470,17 @@ AircraftPerformance performance_from_aircraft(AircraftModelPtr aircraft, const A
     info.notes.push_back("the drag polar is extrapolated linearly beyond the model's trimmed CL range [" +
                          num(ref.cl_min) + ", " + num(ref.cl_max) + "]");
 
+  // A linear model extrapolated far from its reference point can give negative drag: say so.
+  for (int j = 0; j < kClNodes; ++j) {
+    if (ref.cd[j] < 0) {
+      int last = j;
+      while (last + 1 < kClNodes && ref.cd[last + 1] < 0) ++last;
+      info.notes.push_back("the model's trimmed drag coefficient is negative for CL from " + num(ref.cl_lo + j * ref.h) +
+                           " to " + num(ref.cl_lo + last * ref.h) + " (a model used outside its range)");
+      break;
+    }
+  }
+
   // Lift-curve slope (for the gust lines): between zero lift and half CLmax on the trimmed curve.
   {
     auto alpha_at = [&](double cl) {
