@@ -1,5 +1,6 @@
-// `fdmkit perf SUBCOMMAND PARAMS.toml [options] [--json] [--plot FILE.png]`: point-mass
-// performance from a parameter set (include/fdmkit/analysis/performance/). Each subcommand
+// `fdmkit perf SUBCOMMAND (PARAMS.toml | AIRCRAFT.toml) [options] [--json] [--plot FILE.png]`:
+// point-mass performance from a parameter set (route 1b) or from a full aircraft model (route
+// 1a, aircraft_performance.hpp); the file's top-level keys tell which. Each subcommand
 // prints a table, or one JSON object with --json; --plot hands the same JSON to
 // python/fdmkit/perf_plots.py, which draws the textbook diagram with matplotlib.
 #include <fmt/core.h>
@@ -14,12 +15,16 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "command_registry.hpp"
+#include "fdmkit/analysis/performance/aircraft_performance.hpp"
 #include "fdmkit/analysis/performance/performance.hpp"
+#include "fdmkit/analysis/performance/point_mass_scenario.hpp"
+#include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/math/units.hpp"
 
@@ -43,16 +48,20 @@ struct Common {
   double alt_m = kNaN;
   double temperature_offset_k = 0;
   int points = 200;
+  // Overrides of the file's limits (both routes).
+  double n_pos = kNaN, n_neg = kNaN, v_c = kNaN, v_d = kNaN;
 };
 
 struct Context {
   perf::PerformanceModel model;
   fdmkit::Atmosphere atm;
   double weight_n;
+  std::optional<perf::AircraftPerformanceInfo> aircraft;  // route (1a) only
 };
 
 void add_common(CLI::App* sub, Common& c, bool altitude) {
-  sub->add_option("params", c.params, "performance parameter file (TOML), e.g. aircraft/perf/jet_transport.toml")
+  sub->add_option("params", c.params,
+                  "performance parameter file (aircraft/perf/*.toml) or aircraft file (aircraft/*.toml)")
       ->required();
   sub->add_flag("--json", c.json, "print one JSON object instead of tables");
   sub->add_option("--plot", c.plot, "write the diagram to this PNG file (matplotlib)");
@@ -61,14 +70,65 @@ void add_common(CLI::App* sub, Common& c, bool altitude) {
   sub->add_option("--temperature-offset-k", c.temperature_offset_k,
                   "sea-level temperature offset from the standard day, K")->capture_default_str();
   sub->add_option("--points", c.points, "speeds in each curve")->capture_default_str();
+  sub->add_option("--limit-load-factor-positive", c.n_pos, "override the positive limit load factor");
+  sub->add_option("--limit-load-factor-negative", c.n_neg, "override the negative limit load factor");
+  sub->add_option("--max-speed-mps", c.v_c, "override V_C, the design cruise / maximum speed, TAS m/s");
+  sub->add_option("--max-dive-speed-mps", c.v_d, "override V_D, the design dive speed, TAS m/s");
 }
 
+void print_aircraft_preamble(const Context& ctx);
+
 Context load(const Common& c) {
-  perf::PerformanceModel m = perf::load_performance_model(c.params);
-  const double w = std::isnan(c.weight_n) ? m.weight_n : c.weight_n;
-  if (!(w > 0)) throw fdmkit::ModelError("", 0, "--weight-n", "expected a weight > 0 N");
+  const fdmkit::Atmosphere atm(c.temperature_offset_k);
+  Context ctx{{}, atm, 0.0, std::nullopt};
+  const toml::table t = fdmkit::parse_toml_file(c.params);
+  if (perf::performance_file_kind(t, c.params) == perf::PerformanceFileKind::aircraft) {
+    perf::AircraftPerformance ap = perf::load_aircraft_performance(c.params, atm);
+    ctx.model = std::move(ap.model);
+    ctx.aircraft = std::move(ap.info);
+  } else {
+    ctx.model = perf::load_performance_model(c.params);
+  }
+  perf::PerformanceModel& m = ctx.model;
+  if (!std::isnan(c.n_pos)) m.limit_load_factor_positive = c.n_pos;
+  if (!std::isnan(c.n_neg)) m.limit_load_factor_negative = c.n_neg;
+  if (!std::isnan(c.v_c)) {
+    // V_D follows a new V_C unless given too (it may have defaulted to 1.25 V_C).
+    if (std::isnan(c.v_d) && m.max_dive_speed_mps < c.v_c) m.max_dive_speed_mps = 1.25 * c.v_c;
+    m.max_speed_mps = c.v_c;
+  }
+  if (!std::isnan(c.v_d)) m.max_dive_speed_mps = c.v_d;
+  if (!std::isnan(c.n_pos) || !std::isnan(c.n_neg) || !std::isnan(c.v_c) || !std::isnan(c.v_d)) perf::validate(m);
+  ctx.weight_n = std::isnan(c.weight_n) ? m.weight_n : c.weight_n;
+  if (!(ctx.weight_n > 0)) throw fdmkit::ModelError("", 0, "--weight-n", "expected a weight > 0 N");
   if (c.points < 2 || c.points > 100000) throw fdmkit::ModelError("", 0, "--points", "expected 2 to 100000");
-  return {std::move(m), fdmkit::Atmosphere(c.temperature_offset_k), w};
+  if (!c.json) print_aircraft_preamble(ctx);
+  return ctx;
+}
+
+// What route (1a) took from the aircraft model, for the JSON header and the table's preamble.
+json aircraft_json(const perf::AircraftPerformanceInfo& a) {
+  return {{"route", "aircraft model (1a)"},
+          {"mass_kg", a.mass_kg}, {"wing_area_m2", a.wing_area_m2}, {"span_m", a.span_m},
+          {"cl_max_trimmed", a.cl_max_model}, {"cl_max_alpha_deg", to_deg(a.cl_max_alpha_rad)},
+          {"cl_max_limited_by", perf::to_string(a.cl_max_limited_by)}, {"cl_max_overridden", a.cl_max_overridden},
+          {"cl_min_trimmed", a.cl_min_model}, {"cl_min_alpha_deg", to_deg(a.cl_min_alpha_rad)},
+          {"cl_min_limited_by", perf::to_string(a.cl_min_limited_by)}, {"cl_min_overridden", a.cl_min_overridden},
+          {"parabolic_fit", {{"cd0", a.cd0_fit}, {"k", a.k_fit}, {"rms", a.fit_rms}}},
+          {"polar_depends_on_mach_alt", a.polar_depends_on_mach_alt}, {"polar_nodes", a.polar_nodes},
+          {"polar_mach", a.polar_mach}, {"polar_alt_m", a.polar_alt_m},
+          {"engine", a.engine_description}, {"fuel_flow_available", a.fuel_flow_available},
+          {"notes", a.notes}};
+}
+
+void print_aircraft_preamble(const Context& ctx) {
+  if (!ctx.aircraft) return;
+  const auto& a = *ctx.aircraft;
+  fmt::print("From the aircraft model {}: trimmed CLmax {:.4g} at alpha {:.3g} deg ({}), CLmin {:.4g} ({}); {}\n",
+             a.aircraft_file, a.cl_max_model, to_deg(a.cl_max_alpha_rad), perf::to_string(a.cl_max_limited_by),
+             a.cl_min_model, perf::to_string(a.cl_min_limited_by), a.engine_description);
+  for (const auto& n : a.notes) fmt::print("  note: {}\n", n);
+  fmt::print("\n");
 }
 
 double altitude(const Common& c, double fallback = 0.0) { return std::isnan(c.alt_m) ? fallback : c.alt_m; }
@@ -83,10 +143,12 @@ const char* engine_name(perf::EngineKind k) {
 }
 
 json header(const std::string& command, const Context& ctx, const Common& c) {
-  return {{"command", "perf " + command},
-          {"model", {{"name", ctx.model.name}, {"file", c.params}, {"engine", engine_name(ctx.model.propulsion.kind)}}},
-          {"weight_n", ctx.weight_n},
-          {"temperature_offset_k", c.temperature_offset_k}};
+  json j = {{"command", "perf " + command},
+            {"model", {{"name", ctx.model.name}, {"file", c.params}, {"engine", engine_name(ctx.model.propulsion.kind)}}},
+            {"weight_n", ctx.weight_n},
+            {"temperature_offset_k", c.temperature_offset_k}};
+  if (ctx.aircraft) j["model"]["from_aircraft"] = aircraft_json(*ctx.aircraft);
+  return j;
 }
 
 // Runs the plotting script on the JSON; argv passed directly, no shell.
@@ -372,6 +434,22 @@ void cruise_command(CLI::App* perf_app, const std::string& name) {
   sub->callback([=] {
     Context ctx = load(*c);
     const double h = altitude(*c, ctx.model.cruise_altitude_m);
+    if (ctx.aircraft && !ctx.model.has_fuel_consumption()) {
+      // Route (1a) without a fuel flow: say so instead of inventing one.
+      const std::string why = ctx.aircraft->engine_description +
+                              ": the model gives no fuel flow, so " + name + " is not available. An electric "
+                              "aircraft needs a battery model (fdmkit has none); for a fuel-burning engine give "
+                              "tsfc_kg_per_n_s (jet) or psfc_kg_per_w_s with propeller_efficiency, and "
+                              "fuel_mass_kg, in the aircraft file's [performance] section";
+      json j = header(name, ctx, *c);
+      j["alt_m"] = h;
+      j["available"] = false;
+      j["reason"] = why;
+      if (c->json) std::cout << j.dump(2) << "\n";
+      else fmt::print("{} not available: {}\n", range ? "Range" : "Endurance", why);
+      if (!c->plot.empty()) std::cerr << "perf " << name << ": no plot written (" << name << " not available)\n";
+      return;
+    }
     const perf::CruiseSpeeds cs = perf::best_cruise_speeds(ctx.model, ctx.atm, h, ctx.weight_n);
     perf::CruiseOptions o;
     o.alt_m = h;
@@ -385,6 +463,9 @@ void cruise_command(CLI::App* perf_app, const std::string& name) {
     const auto& hist = r.history;
     json j = header(name, ctx, *c);
     j["alt_m"] = h;
+    j["available"] = true;
+    if (ctx.aircraft)
+      j["closed_form_basis"] = "least-squares parabola CD0 + k CL^2 fitted to the trimmed polar (see model.from_aircraft)";
     j["schedule"] = perf::to_string(r.schedule);
     j["dt_s"] = o.dt_s;
     j["result"] = {{"start_weight_n", r.start_weight_n}, {"end_weight_n", r.end_weight_n},
@@ -765,8 +846,89 @@ void ceiling_command(CLI::App* perf_app) {
   });
 }
 
+// ---------------------------------------------------------------- point-mass simulation
+
+void simulate_command(CLI::App* perf_app) {
+  auto c = std::make_shared<Common>();
+  auto* sub = perf_app->add_subcommand("simulate", "run a 2-D point-mass scenario (model = \"point_mass\", scenarios/perf/)");
+  sub->add_option("scenario", c->params, "point-mass scenario (TOML), e.g. scenarios/perf/jet_climb.toml")->required();
+  sub->add_flag("--json", c->json, "print one JSON object (summary and history) instead of tables");
+  sub->add_option("--plot", c->plot, "write the time histories to this PNG file (matplotlib)");
+  auto csv = std::make_shared<std::string>();
+  sub->add_option("--csv", *csv, "write the history to this CSV file (default: the scenario's [output] csv)");
+  sub->callback([c, csv] {
+    const perf::PointMassScenario s = perf::load_point_mass_scenario(c->params);
+    const perf::PointMassScenarioRun r = perf::run_point_mass_scenario(s);
+    const std::string csv_path = csv->empty() ? s.csv : *csv;
+    if (!csv_path.empty()) {
+      std::ofstream f(csv_path);
+      if (!f) throw fdmkit::RunError("perf simulate: cannot write " + csv_path);
+      perf::write_point_mass_csv(r, f);
+    }
+    const auto& rec = r.records;
+    const auto& last = rec.back();
+    auto mm = [&](auto f) {
+      double lo = f(rec.front()), hi = lo;
+      for (const auto& x : rec) { lo = std::min(lo, f(x)); hi = std::max(hi, f(x)); }
+      return std::pair{lo, hi};
+    };
+    const auto [v_lo, v_hi] = mm([](const auto& x) { return x.tas_mps; });
+    const auto [h_lo, h_hi] = mm([](const auto& x) { return x.alt_m; });
+    const auto [roc_lo, roc_hi] = mm([](const auto& x) { return x.rate_of_climb_mps; });
+    // History for the plot: at most about 2000 rows (first and last kept).
+    const size_t stride = rec.size() > 2000 ? (rec.size() + 1998) / 1999 : 1;
+    std::vector<perf::PointMassRecord> h;
+    for (size_t i = 0; i < rec.size(); i += stride) h.push_back(rec[i]);
+    if (h.back().time_s != last.time_s) h.push_back(last);
+    json j = {{"command", "perf simulate"},
+              {"scenario", {{"file", c->params}, {"name", s.name}, {"duration_s", s.duration_s}, {"dt_s", s.dt_s}}},
+              {"model", {{"name", s.model.name}, {"file", s.model_file}, {"engine", engine_name(s.model.propulsion.kind)}}},
+              {"weight_n", s.initial.mass * fdmkit::units::kStandardGravity},
+              {"temperature_offset_k", s.temperature_offset_k},
+              {"csv", csv_path}};
+    if (s.aircraft) j["model"]["from_aircraft"] = aircraft_json(*s.aircraft);
+    auto state = [](const perf::PointMassRecord& x) {
+      return json{{"time_s", x.time_s}, {"tas_mps", x.tas_mps}, {"gamma_deg", to_deg(x.gamma_rad)}, {"x_m", x.x_m},
+                  {"alt_m", x.alt_m}, {"mass_kg", x.mass_kg}, {"thrust_n", x.thrust_n}, {"cl", x.cl}, {"cd", x.cd},
+                  {"rate_of_climb_mps", x.rate_of_climb_mps}, {"load_factor", x.load_factor}, {"mach", x.mach}};
+    };
+    j["summary"] = {{"initial", state(rec.front())}, {"final", state(last)},
+                    {"min_tas_mps", v_lo}, {"max_tas_mps", v_hi}, {"min_alt_m", h_lo}, {"max_alt_m", h_hi},
+                    {"min_rate_of_climb_mps", roc_lo}, {"max_rate_of_climb_mps", roc_hi},
+                    {"distance_m", last.x_m - rec.front().x_m}, {"fuel_burnt_kg", rec.front().mass_kg - last.mass_kg},
+                    {"reached_stop_altitude", r.reached_stop_altitude}, {"ended_early", r.ended_early},
+                    {"stalled", r.stalled}, {"records", rec.size()}};
+    j["history"] = {{"time_s", column(h, [](auto& x) { return x.time_s; })},
+                    {"tas_mps", column(h, [](auto& x) { return x.tas_mps; })},
+                    {"gamma_deg", column(h, [](auto& x) { return to_deg(x.gamma_rad); })},
+                    {"x_m", column(h, [](auto& x) { return x.x_m; })},
+                    {"alt_m", column(h, [](auto& x) { return x.alt_m; })},
+                    {"mass_kg", column(h, [](auto& x) { return x.mass_kg; })},
+                    {"thrust_n", column(h, [](auto& x) { return x.thrust_n; })},
+                    {"drag_n", column(h, [](auto& x) { return x.drag_n; })},
+                    {"cl", column(h, [](auto& x) { return x.cl; })},
+                    {"rate_of_climb_mps", column(h, [](auto& x) { return x.rate_of_climb_mps; })}};
+    emit(*c, "simulate", j, [&] {
+      fmt::print("Point-mass run {} ({}), {} s in steps of {} s\n\n", s.name, s.model.name, s.duration_s, s.dt_s);
+      table({"time_s", "tas_mps", "gamma_deg", "x_m", "alt_m", "thrust_n", "cl", "roc_mps"},
+            {j["history"]["time_s"], j["history"]["tas_mps"], j["history"]["gamma_deg"], j["history"]["x_m"],
+             j["history"]["alt_m"], j["history"]["thrust_n"], j["history"]["cl"], j["history"]["rate_of_climb_mps"]});
+      fmt::print("\n");
+      line("final speed", last.tas_mps, "m/s");
+      line("final flight-path angle", to_deg(last.gamma_rad), "deg");
+      line("final altitude", last.alt_m, "m");
+      line("distance", last.x_m - rec.front().x_m, "m");
+      line("fuel burnt", rec.front().mass_kg - last.mass_kg, "kg");
+      if (r.reached_stop_altitude) fmt::print("  stopped on reaching the stop altitude\n");
+      if (r.ended_early) fmt::print("  warning: the speed fell to zero (tail slide), outside the point-mass model\n");
+      if (r.stalled) fmt::print("  warning: CL above CLmax on part of the run\n");
+      if (!csv_path.empty()) fmt::print("  history written to {}\n", csv_path);
+    });
+  });
+}
+
 fdmkit::cli::RegisterCommand reg{"perf", [](CLI::App& app) {
-  auto* perf_app = app.add_subcommand("perf", "point-mass performance from a parameter set (aircraft/perf/*.toml)");
+  auto* perf_app = app.add_subcommand("perf", "point-mass performance from a parameter set (aircraft/perf/*.toml) or an aircraft file");
   perf_app->require_subcommand(1);
   level_curve_command(perf_app, "thrust-curve", false);
   level_curve_command(perf_app, "power-curve", true);
@@ -780,6 +942,7 @@ fdmkit::cli::RegisterCommand reg{"perf", [](CLI::App& app) {
   vn_command(perf_app);
   climb_command(perf_app);
   ceiling_command(perf_app);
+  simulate_command(perf_app);
 }};
 
 }  // namespace
