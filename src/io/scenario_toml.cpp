@@ -6,6 +6,7 @@
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/daveml_aircraft.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/sensors_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/io/wind_toml.hpp"
 #include "fdmkit/math/units.hpp"
@@ -274,6 +275,7 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
     if (auto cols = out->strings("columns")) s.output.columns = *cols;
     out->reject_unknown();
   }
+  if (auto sen = root.section("sensors")) s.sensors = parse_sensors(*sen);
   root.reject_unknown();
   return s;
 }

@@ -28,6 +28,7 @@ const std::vector<UnitFactor>& units_for(Dim dim) {
   static const std::vector<UnitFactor> temp{{"k", 1.0}, {"degr", kRankineToKelvin}};
   static const std::vector<UnitFactor> freq{{"hz", 1.0}};
   static const std::vector<UnitFactor> power{{"w", 1.0}, {"kw", 1000.0}, {"hp", 745.69987158227022}};
+  static const std::vector<UnitFactor> accel{{"mps2", 1.0}, {"ftps2", kFtToM}};
   switch (dim) {
     case Dim::None: return none;
     case Dim::Length: return length;
@@ -43,6 +44,7 @@ const std::vector<UnitFactor>& units_for(Dim dim) {
     case Dim::TemperatureDelta: return temp;
     case Dim::Frequency: return freq;
     case Dim::Power: return power;
+    case Dim::Acceleration: return accel;
   }
   return none;
 }

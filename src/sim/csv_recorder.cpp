@@ -14,7 +14,8 @@ std::string sidecar_path(const std::string& csv_path) {
   return csv_path + ".json";
 }
 
-CsvRecorder::CsvRecorder(const OutputSpec& spec, const std::string& scenario_file, const Simulation& sim)
+CsvRecorder::CsvRecorder(const OutputSpec& spec, const std::string& scenario_file, const Simulation& sim,
+                         const std::optional<SensorSpec>& sensors)
     : channels_(resolve_channels(spec.columns, scenario_file)),
       path_(spec.file),
       out_dt_(spec.rate_hz > 0.0 ? 1.0 / spec.rate_hz : 0.0) {
@@ -23,6 +24,10 @@ CsvRecorder::CsvRecorder(const OutputSpec& spec, const std::string& scenario_fil
   csv_.open(spec.file);
   if (!csv_) throw RunError("cannot write the output file '" + spec.file + "'");
   for (std::size_t i = 0; i < channels_.size(); ++i) csv_ << (i ? "," : "") << channels_[i]->name;
+  if (sensors) {
+    sensors_.emplace(*sensors);
+    for (const auto name : SensorSuite::column_names()) csv_ << "," << name;
+  }
   csv_ << "\n";
   const EarthModel& earth = sim.environment().earth;
   const Evaluation ev0 = sim.evaluate_now();
@@ -45,6 +50,11 @@ void CsvRecorder::record(const Simulation& sim) {
   const OutputContext ctx{sim.state(), ev, u, t, sim.environment().earth, r_E0_, R_NE0_};
   for (std::size_t i = 0; i < channels_.size(); ++i)
     csv_ << (i ? "," : "") << fmt::format("{:.12g}", channels_[i]->fn(ctx));
+  if (sensors_) {
+    double v[SensorSuite::kColumns];
+    sensors_->sample(sim.environment().earth, sim.state(), ev, t, v);
+    for (double x : v) csv_ << fmt::format(",{:.12g}", x);
+  }
   csv_ << "\n";
   ++rows_;
 }

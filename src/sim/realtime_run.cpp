@@ -60,7 +60,7 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
   Simulation sim(s);
   std::optional<CsvRecorder> recorder;
   if (!s.output.file.empty()) {
-    recorder.emplace(s.output, s.source_file, sim);
+    recorder.emplace(s.output, s.source_file, sim, s.sensors);
     recorder->record(sim);
   }
   std::optional<io::UdpSender> fg;

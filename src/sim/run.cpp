@@ -41,6 +41,7 @@ void write_sidecar(const Scenario& s, const RunSummary& r, const std::string& pa
   j["steps"] = r.steps;
   j["rows"] = r.rows;
   j["clamped_table_lookups"] = r.clamped_lookups;
+  if (s.sensors) j["sensors_seed"] = s.sensors->seed;
   std::ofstream out(path);
   out << j.dump(2) << "\n";
 }
@@ -51,7 +52,7 @@ RunSummary run_scenario(const Scenario& s) {
   RunSummary r;
   std::optional<CsvRecorder> recorder;
   if (!s.output.file.empty()) {
-    recorder.emplace(s.output, s.source_file, sim);
+    recorder.emplace(s.output, s.source_file, sim, s.sensors);
     r.csv_path = s.output.file;
     recorder->record(sim);
   }

@@ -14,7 +14,7 @@
 namespace fdmkit {
 
 enum class Dim { None, Length, Area, Mass, Inertia, Speed, Angle, AngularRate, Force, Time,
-                 Pressure, TemperatureDelta, Frequency, Power };
+                 Pressure, TemperatureDelta, Frequency, Power, Acceleration };
 
 class TomlSection {
  public:

@@ -1,11 +1,13 @@
 #pragma once
 // A scenario: which aircraft, which environment, where it starts, how it is flown and logged.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fdmkit/dynamics/integrator.hpp"
 #include "fdmkit/env/environment.hpp"
 #include "fdmkit/model/aircraft_model.hpp"
+#include "fdmkit/nav/sensor_spec.hpp"
 #include "fdmkit/sim/input_schedule.hpp"
 
 namespace fdmkit {
@@ -43,6 +45,7 @@ struct Scenario {
   double ground_alt_msl = 0.0;        // terrain height under the aircraft (turbulence uses AGL)
   std::uint64_t turbulence_stream = 0;  // independent stream per aircraft of a batch
   OutputSpec output;
+  std::optional<SensorSpec> sensors;  // [sensors]: their columns are added to the CSV
 };
 
 }  // namespace fdmkit
