@@ -8,8 +8,12 @@ namespace {
 
 // A per-axis quantity: one number for all three body axes, or an array [x, y, z].
 Vec3 axes(TomlSection& sec, std::string_view base, Dim dim, bool non_negative) {
-  const std::string key = sec.quantity_key(base, dim);
-  if (!sec.has(key)) return Vec3::Zero();
+  // The key <base>_<unit>, whatever the unit (a wrong one is reported by quantity() below).
+  const std::string prefix = std::string(base) + "_";
+  std::string key;
+  for (const std::string& k : sec.keys())
+    if (k.rfind(prefix, 0) == 0 && k.find('_', prefix.size()) == std::string::npos) key = k;
+  if (key.empty()) return Vec3::Zero();
   const toml::node* n = sec.raw(key);
   const Vec3 v = n->is_array() ? *sec.vec3_quantity(base, dim) : Vec3::Constant(*sec.quantity(base, dim));
   if (non_negative && (v.array() < 0.0).any())
