@@ -71,11 +71,18 @@ TEST(RealtimeEndToEnd, FlightGearStreamMatchesTheTruthAndAControlDatagramFliesTh
   io::UdpSender control("127.0.0.1", control_port);
   const double commanded = kTrimElevatorRad - 0.05;
   bool sent = false;
+  int idle = 0;
   while (true) {
     Packet p;
     p.bytes.resize(1024);
-    const auto r = fg.receive(p.bytes.data(), p.bytes.size(), std::chrono::seconds(3));
-    if (r.status != io::UdpReceiveStatus::Ok) break;  // the run has ended (or never started)
+    const auto r = fg.receive(p.bytes.data(), p.bytes.size(), std::chrono::milliseconds(100));
+    if (r.status != io::UdpReceiveStatus::Ok) {
+      // Nothing for a while: done once the run has ended (its last datagrams are already queued).
+      if (child.wait_for(std::chrono::seconds(0)) == std::future_status::ready) break;
+      if (++idle > 300) break;  // a run that never starts: give up after ~30 s, the asserts report it
+      continue;
+    }
+    idle = 0;
     p.size = r.size;
     packets.push_back(std::move(p));
     // Once the loop runs (its control socket is bound before the first frame), after ~1 s of
