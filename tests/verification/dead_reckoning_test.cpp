@@ -102,6 +102,23 @@ TEST(DeadReckoning, FlightModelWithTheTrueModelReplaysTheTruth) {
   EXPECT_DOUBLE_EQ(r.table.back().time_s, 40.0);
 }
 
+TEST(DeadReckoning, FlightModelWithTheTrueWindEstimateReplaysAFlightInWind) {
+  // A 5 m/s westerly (blowing towards east): with the wind estimate equal to it the model replays
+  // the truth within the CSV rounding bound above; without it, the model flies in the wrong air
+  // mass and drifts at least by metres.
+  const auto f = fly("", std::string(kManoeuvre) + "[wind]\nspeed_mps = 5.0\nfrom_deg = 270.0\n", 31.0);
+  DeadReckoningOptions o;
+  o.t1_s = 10.0;
+  o.t2_s = 30.0;
+  o.wind_estimate_N = Vec3(0.0, 5.0, 0.0);
+  const DeadReckoningResult good = dead_reckon(FlightLog::read(f->csv), f->scenario, o);
+  EXPECT_LT(good.max_model_horizontal_m, 1e-4);
+  EXPECT_LT(std::abs(good.at_t2.model_vertical_m), 1e-6);
+  o.wind_estimate_N.setZero();
+  const DeadReckoningResult calm = dead_reckon(FlightLog::read(f->csv), f->scenario, o);
+  EXPECT_GT(calm.at_t2.model_horizontal_m, 5.0);
+}
+
 // Sum over the rows of |second difference| h: the integral of |x''| (central differences).
 double integral_abs_second_derivative(const std::vector<std::vector<double>>& axes, double h) {
   double sum = 0.0;

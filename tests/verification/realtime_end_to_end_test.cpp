@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/udp_socket.hpp"
 #include "support/aerosonde_flight.hpp"
 #include "support/csv_table.hpp"
@@ -29,7 +30,6 @@ namespace {
 
 using namespace testing::net_fdm;
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kTrimElevatorRad = -8.080013532926786 * kPi / 180.0;  // the scenario's [controls]
 
 struct Packet {
   std::size_t size = 0;
@@ -53,6 +53,8 @@ TEST(RealtimeEndToEnd, FlightGearStreamMatchesTheTruthAndAControlDatagramFliesTh
   f.duration_s = 6.0;
   f.csv = dir.file("flight.csv");
   const std::string scenario = dir.write("flight.toml", testing::aerosonde_scenario(f));
+  // The trimmed elevator the run starts with (its [trim]), from the same loader the command uses.
+  const double trim_elevator = load_scenario(scenario).base_controls[Control::Elevator];
 
   io::UdpReceiver fg(0);  // FlightGear's end
   std::uint16_t control_port;
@@ -69,7 +71,7 @@ TEST(RealtimeEndToEnd, FlightGearStreamMatchesTheTruthAndAControlDatagramFliesTh
 
   std::vector<Packet> packets;
   io::UdpSender control("127.0.0.1", control_port);
-  const double commanded = kTrimElevatorRad - 0.05;
+  const double commanded = trim_elevator - 0.05;
   bool sent = false;
   int idle = 0;
   while (true) {
@@ -135,7 +137,7 @@ TEST(RealtimeEndToEnd, FlightGearStreamMatchesTheTruthAndAControlDatagramFliesTh
   // steady before, pitches nose up after.
   const auto t = csv.values("time_s"), el = csv.values("elevator_rad"), q = csv.values("q_degps");
   std::size_t kc = 0;
-  while (kc < el.size() && std::abs(el[kc] - kTrimElevatorRad) < 1e-9) ++kc;
+  while (kc < el.size() && std::abs(el[kc] - trim_elevator) < 1e-9) ++kc;
   ASSERT_LT(kc, el.size()) << "the elevator command never reached the flight";
   EXPECT_NEAR(el[kc], commanded, 1e-6);
   double q_before = 0.0, q_after = -1e30;
