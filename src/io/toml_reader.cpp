@@ -31,6 +31,7 @@ const std::vector<UnitFactor>& units_for(Dim dim) {
   // Spring stiffness (N/m) and damping coefficient (N s/m) of landing gear.
   static const std::vector<UnitFactor> stiffness{{"npm", 1.0}, {"lbfpft", kLbfToN / kFtToM}, {"lbfpin", kLbfToN / 0.0254}};
   static const std::vector<UnitFactor> damping{{"nspm", 1.0}, {"lbfspft", kLbfToN / kFtToM}};
+  static const std::vector<UnitFactor> accel{{"mps2", 1.0}, {"ftps2", kFtToM}};
   switch (dim) {
     case Dim::None: return none;
     case Dim::Length: return length;
@@ -48,6 +49,7 @@ const std::vector<UnitFactor>& units_for(Dim dim) {
     case Dim::Power: return power;
     case Dim::Stiffness: return stiffness;
     case Dim::Damping: return damping;
+    case Dim::Acceleration: return accel;
   }
   return none;
 }

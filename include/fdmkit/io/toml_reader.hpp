@@ -14,7 +14,7 @@
 namespace fdmkit {
 
 enum class Dim { None, Length, Area, Mass, Inertia, Speed, Angle, AngularRate, Force, Time,
-                 Pressure, TemperatureDelta, Frequency, Power, Stiffness, Damping };
+                 Pressure, TemperatureDelta, Frequency, Power, Stiffness, Damping, Acceleration };
 
 class TomlSection {
  public:

@@ -1,12 +1,14 @@
 #pragma once
 // A scenario: which aircraft, which environment, where it starts, how it is flown and logged.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fdmkit/dynamics/integrator.hpp"
 #include "fdmkit/env/environment.hpp"
 #include "fdmkit/model/aircraft_model.hpp"
+#include "fdmkit/nav/sensor_spec.hpp"
 #include "fdmkit/sim/input_schedule.hpp"
 
 namespace fdmkit {
@@ -50,6 +52,7 @@ struct Scenario {
   // solves it and sets `initial` and `base_controls` from it, so every front end (run, batch,
   // Monte Carlo, Python, real time) starts from this one trim.
   std::shared_ptr<const TrimResult> trim;
+  std::optional<SensorSpec> sensors;  // [sensors]: their columns are added to the CSV
 };
 
 }  // namespace fdmkit
