@@ -14,7 +14,7 @@
 #include "analysis_cli.hpp"
 #include "cli_util.hpp"
 #include "command_registry.hpp"
-#include "fdmkit/analysis/stability.hpp"
+#include "fdmkit/analysis/stability_report.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 
 extern char** environ;
@@ -58,42 +58,13 @@ void plot(const json& data, const std::string& png) {
 
 void run(const Args& a) {
   const AircraftModelPtr m = load_aircraft(a.aircraft);
-  Environment env;
-  env.earth.shape = EarthShape::Flat;
-  env.earth.rotating = false;
-  env.earth.gravity = GravityModel::Constant;
-  const AtmosphereSample atm = env.atmosphere.at_geometric(a.alt_m);
-  double tas = a.tas_mps;
-  std::string speed_note = "given";
-  if (std::isnan(tas)) {
-    double cl = 0.4;
-    const StallEstimate st = estimate_cl_max(*m, 30.0, a.alt_m, atm, Controls{});
-    if (st.found && 0.6 * st.cl_max < cl) cl = 0.6 * st.cl_max;
-    tas = std::sqrt(2.0 * m->mass.mass * env.earth.constant_gravity / (atm.density * m->reference.area * cl));
-    speed_note = fmt::format("level flight at CL {:.3f} (no --tas-mps given)", cl);
-  }
-  if (!(tas > 0.0)) throw ModelError("", 0, "--tas-mps", "expected an airspeed > 0");
-  const StabilityReport r = static_stability(*m, env, tas, a.alt_m);
-  const double c = m->reference.chord;
-  json lines = json::array();
-  for (const auto& l : r.lines) {
-    json pts = json::array();
-    for (const auto& p : l.points)
-      pts.push_back({{"cl", p.cl}, {"tas_mps", p.tas_mps}, {"elevator_deg", units::to_deg(p.elevator_rad)},
-                     {"alpha_deg", units::to_deg(p.alpha_rad)}});
-    lines.push_back({{"cg_x_m", l.cg_x_m}, {"cg_shift_aft_frac_chord", l.cg_shift_chord},
-                     {"slope_deg_per_cl", units::to_deg(l.slope_rad_per_cl)},
-                     {"intercept_deg", units::to_deg(l.intercept_rad)}, {"points", pts}});
-  }
+  if (!std::isnan(a.tas_mps) && !(a.tas_mps > 0.0)) throw ModelError("", 0, "--tas-mps", "expected an airspeed > 0");
+  const StabilityRun run = run_stability(*m, a.tas_mps, a.alt_m);
+  const StabilityReport& r = run.report;
+  const double tas = run.tas_mps;
+  const std::string& speed_note = run.speed_note;
+  const json j = stability_json(*m, run, a.aircraft);
   const auto& d = r.derivatives;
-  json j = {{"command", "stability"}, {"aircraft_file", a.aircraft}, {"aircraft", m->name},
-            {"tas_mps", tas}, {"alt_m", a.alt_m}, {"speed", speed_note}, {"chord_m", c},
-            {"cg_x_m", m->mass.cg_B.x()}, {"cl_reference", r.cl_reference},
-            {"trim_alpha_deg", units::to_deg(r.trim_alpha_rad)},
-            {"static", {{"cl_alpha_per_rad", d.cl_alpha}, {"cm_alpha_per_rad", d.cm_alpha}, {"cn_alpha_per_rad", d.cn_alpha}, {"valid", d.valid},
-                        {"static_margin_frac_chord", d.static_margin}, {"neutral_point_x_m", d.neutral_point_x_m}}},
-            {"flight_test", {{"valid", r.flight_test_valid}, {"neutral_point_x_m", r.neutral_point_x_m},
-                             {"static_margin_frac_chord", r.static_margin}, {"lines", lines}}}};
   if (a.json) print_json(j);
   else {
     fmt::print("{}: {}\n  {:.3f} m/s TAS at {:.1f} m ({}), trim alpha {:.3f} deg, CL {:.4f}\n", a.aircraft, m->name, tas,

@@ -8,14 +8,16 @@
     print(sim.outputs()["alt_msl_m"])
 
 The native core (_fdmkit, built by `make build`) provides load_aircraft, load_scenario,
-Simulation, simulate_batch and SimulationBatch; fdmkit.VecEnv steps many aircraft for
+Simulation, simulate_batch and SimulationBatch, and the analyses trim, linearize, modes and
+stability (fdmkit.perf: point-mass performance; docs/python.md); fdmkit.VecEnv steps many aircraft for
 reinforcement learning, fdmkit.montecarlo(...) runs dispersed campaigns on Dask, and fdmkit.plot
 draws time histories, trajectories and dispersions. The plotting works from the source tree
 without the native module.
 
 Units: SI, with the unit in every name at the boundary (alt_msl_m, tas_mps, elevator_rad).
 Errors in models, scenarios and arguments raise fdmkit.ModelError (a ValueError) whose message
-names the file, line and key; run-time failures raise RuntimeError.
+names the file, line and key; run-time failures raise RuntimeError, a failed trim
+fdmkit.TrimError (a RuntimeError) carrying the reason and the TrimResult.
 """
 import importlib as _importlib
 
@@ -35,13 +37,18 @@ def native():
 
 _NATIVE = ("Aircraft", "Scenario", "Simulation", "SimulationState", "SimulationBatch", "ChannelSet",
            "ControlHandle", "StepStatus", "ModelError", "load_aircraft", "load_scenario", "read_toml",
-           "to_toml", "channels", "control_names", "run_scenario", "status_text", "status_name")
+           "to_toml", "channels", "control_names", "run_scenario", "status_text", "status_name",
+           "TrimError", "TrimFailure", "TrimResult", "LinearModel", "TransferFunction", "Mode",
+           "PerformanceModel", "trim", "linearize", "linear_output_names", "modes", "stability")
 
 if _fdmkit is not None:
     from ._fdmkit import (Aircraft, ChannelSet, ControlHandle, ModelError, Scenario,  # noqa: F401
                           Simulation, SimulationBatch, SimulationState, StepStatus, channels,
                           control_names, load_aircraft, load_scenario, read_toml, run_scenario,
                           status_name, status_text, to_toml)
+    from ._fdmkit import (LinearModel, Mode, PerformanceModel, TransferFunction,  # noqa: F401
+                          TrimError, TrimFailure, TrimResult, linear_output_names, linearize, modes,
+                          stability, trim)
     __version__ = _fdmkit.__version__
 else:
     __version__ = "unknown (native module not built)"
@@ -49,7 +56,8 @@ else:
 from .batch import BatchResult, simulate_batch  # noqa: E402,F401
 from .vecenv import VecEnv  # noqa: E402,F401
 
-_SUBMODULES = ("plot", "montecarlo", "dispersions", "batch", "vecenv")
+_SUBMODULES = ("plot", "montecarlo", "dispersions", "batch", "vecenv", "perf", "perf_plots",
+               "stability_plot")
 __all__ = list(_NATIVE) + ["BatchResult", "simulate_batch", "VecEnv", "native"]
 
 

@@ -24,7 +24,12 @@ GREY = "0.45"
 
 def main(data_path, png):
     with open(data_path) as f:
-        d = json.load(f)
+        draw(json.load(f), png)
+
+
+def draw(d, png):
+    """Draws a stability result (the --json object, or fdmkit.stability(...)) to png."""
+    d = _plain(d)
     ft = d["flight_test"]
     chord = d["chord_m"]
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11.5, 5.0), dpi=130)
@@ -76,6 +81,19 @@ def main(data_path, png):
              f"(Cm-alpha / CL-alpha)", ha="center", va="bottom", fontsize=8.5, color=GREY)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     fig.savefig(png)
+    plt.close(fig)
+    return png
+
+
+def _plain(v):
+    # NumPy arrays (from Python results) back to lists, as in the command's JSON.
+    if hasattr(v, "tolist"):
+        return v.tolist()
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_plain(x) for x in v]
+    return v
 
 
 if __name__ == "__main__":

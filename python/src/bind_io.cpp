@@ -1,11 +1,7 @@
 // Loading aircraft and scenarios (files or dicts), the channel catalogue, run_scenario.
-#include <atomic>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "bindings.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
@@ -24,32 +20,14 @@ namespace {
 bool is_path(py::handle obj) { return PyUnicode_Check(obj.ptr()) || py::hasattr(obj, "__fspath__"); }
 std::string to_path(py::handle obj) { return py::str(py::module_::import("os").attr("fspath")(obj)); }
 
-// compile_scenario reads the aircraft from a file: an inline aircraft table goes through a
-// temporary file (after compiling it once from the table, so its errors name the dict keys).
-Scenario compile_with_inline_aircraft(toml::table table, const std::string& file,
-                                      const std::string& base_dir, AircraftModelPtr& inline_model) {
-  const toml::table* ac = table["aircraft"].as_table();
-  if (!ac) return compile_scenario(table, file, base_dir);
-  inline_model = compile_aircraft(*ac, file + ":aircraft");
-  static std::atomic<unsigned> counter{0};
-  const fs::path tmp = fs::temp_directory_path() /
-                       ("fdmkit_inline_aircraft_" + std::to_string(::getpid()) + "_" +
-                        std::to_string(counter++) + ".toml");
-  {
-    std::ofstream out(tmp);
-    out << *ac << "\n";
-    if (!out) throw RunError("cannot write the temporary file '" + tmp.string() + "'");
+// A scenario table whose `aircraft` is an inline table: that table is compiled first (its errors
+// name the dict keys) and handed to compile_scenario as the model.
+Scenario compile_with_inline_aircraft(const toml::table& table, const std::string& file,
+                                      const std::string& base_dir, AircraftModelPtr given) {
+  if (!given) {
+    if (const toml::table* ac = table["aircraft"].as_table()) given = compile_aircraft(*ac, file + ":aircraft");
   }
-  table.insert_or_assign("aircraft", tmp.string());
-  try {
-    Scenario s = compile_scenario(table, file, base_dir);
-    fs::remove(tmp);
-    return s;
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
+  return compile_scenario(table, file, base_dir, std::move(given));
 }
 
 const char* status_name(StepStatus s) {
@@ -144,29 +122,27 @@ AircraftModelPtr aircraft_from(py::handle source, const std::string& file) {
 
 ScenarioPtr scenario_from(py::handle source, const std::string& base_dir, py::handle aircraft,
                           const std::string& file) {
+  // A given aircraft is compiled once and used as it is (compile_scenario with a model): the
+  // scenario's own aircraft file is then not read at all.
+  AircraftModelPtr given;
+  if (!aircraft.is_none()) given = aircraft_from(aircraft, "<aircraft dict>");
   ScenarioPtr s;
   if (py::isinstance<Scenario>(source)) {
     s = std::make_shared<Scenario>(source.cast<const Scenario&>());
+    if (given) {
+      s->aircraft = given;
+      s->aircraft_file = given->source_file;
+    }
   } else if (is_path(source)) {
     const std::string path = to_path(source);
     py::gil_scoped_release nogil;
-    s = std::make_shared<Scenario>(load_scenario(path));
+    if (given) s = std::make_shared<Scenario>(compile_scenario(parse_toml_file(path), path, fs::path(path).parent_path().string(), given));
+    else s = std::make_shared<Scenario>(load_scenario(path));
   } else {
     toml::table t = dict_to_table(source, file);
     const std::string dir = base_dir.empty() ? fs::current_path().string() : base_dir;
-    AircraftModelPtr inline_model;
-    {
-      py::gil_scoped_release nogil;
-      s = std::make_shared<Scenario>(compile_with_inline_aircraft(std::move(t), file, dir, inline_model));
-    }
-    if (inline_model) {
-      s->aircraft = inline_model;
-      s->aircraft_file = file + ":aircraft";
-    }
-  }
-  if (!aircraft.is_none()) {
-    s->aircraft = aircraft_from(aircraft, "<aircraft dict>");
-    s->aircraft_file = s->aircraft->source_file;
+    py::gil_scoped_release nogil;
+    s = std::make_shared<Scenario>(compile_with_inline_aircraft(t, file, dir, given));
   }
   return s;
 }
@@ -304,6 +280,9 @@ void bind_io(py::module_& m) {
       .def("initial_state", [](const Scenario& s) { return state_to_array(initial_state(s.env.earth, s.initial)); },
            "The 64-element state at the initial condition (layout: Simulation.state).")
       .def("copy", [](const Scenario& s) { return std::make_shared<Scenario>(s); })
+      .def("with_trim", [](const Scenario& s, py::handle trim) { return scenario_with_trim(s, trim); }, py::arg("trim"),
+           "A copy starting from a TrimResult (fdmkit.trim): its attitude, velocity, rates, altitude and\n"
+           "base controls (latitude and longitude stay).")
       .def("__repr__", [](const Scenario& s) { return "<fdmkit.Scenario '" + s.name + "'>"; });
 
   m.def("load_scenario",
@@ -314,8 +293,9 @@ void bind_io(py::module_& m) {
         "Loads a scenario from a TOML file (path) or a dict with the same keys\n"
         "(docs/scenario-format.md). For a dict, `base_dir` resolves the relative aircraft path\n"
         "(default: the working directory), its 'aircraft' may also be an inline aircraft dict, and\n"
-        "`file` labels errors. `aircraft` (Aircraft, path or dict) replaces the scenario's aircraft\n"
-        "after loading (the scenario's control limits were checked against its own file).");
+        "`file` labels errors. `aircraft` (Aircraft, path or dict) is used instead of the scenario's\n"
+        "own aircraft, which is then not read at all (its control values are checked against the given\n"
+        "one): load or disperse one Aircraft and reuse it across many scenarios without recompiling.");
 
   m.def("read_toml", [](py::handle path) {
           const std::string p = to_path(path);

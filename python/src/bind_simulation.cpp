@@ -209,10 +209,13 @@ void bind_simulation(py::module_& m) {
       "frame I (flat Earth: NED of the origin), [3:6] v_IB_I_mps inertial velocity, [6:10] q_IB\n"
       "attitude quaternion (w, x, y, z), [10:13] w_IB_B_radps body rates relative to I, [13:64] sub-states.\n\n"
       "A Simulation is not thread-safe: use one per thread (they may share a Scenario).")
-      .def(py::init([](py::handle scenario) {
-             return std::make_unique<PySimulation>(scenario_from(scenario, "", py::none(), "<dict>"));
-           }), py::arg("scenario"),
-           "scenario: a Scenario, a path to a scenario file, or a scenario dict.")
+      .def(py::init([](py::handle scenario, py::handle trim) {
+             ScenarioPtr s = scenario_from(scenario, "", py::none(), "<dict>");
+             if (!trim.is_none()) s = scenario_with_trim(*s, trim);
+             return std::make_unique<PySimulation>(std::move(s));
+           }), py::arg("scenario"), py::arg("trim") = py::none(),
+           "scenario: a Scenario, a path to a scenario file, or a scenario dict. trim: a TrimResult\n"
+           "(fdmkit.trim) to start from: its attitude, velocity, rates, altitude and controls.")
       .def("step", &PySimulation::step, py::arg("n") = 1,
            "Advances n steps of dt_s (stopping early at a stop condition); returns the StepStatus.")
       .def("run", &PySimulation::run, py::arg("until_s") = py::none(),

@@ -8,10 +8,15 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <toml++/toml.h>
+#include <nlohmann/json_fwd.hpp>
 
 #include "fdmkit/model/aircraft_model.hpp"
 #include "fdmkit/sim/output_channels.hpp"
 #include "fdmkit/sim/scenario.hpp"
+
+namespace fdmkit {
+struct TrimResult;
+}
 
 namespace fdmkit::python {
 
@@ -52,8 +57,19 @@ State state_from_array(py::handle obj, const char* what);
 Control control_by_name(const std::string& name);
 py::dict controls_to_dict(const Controls& u);
 
+// The CLI's --json objects as Python values (json_py.cpp): dicts, NumPy arrays, lists.
+py::object json_to_py(const nlohmann::json& j);
+
+// fdmkit.TrimError (bind_analysis.cpp): raises it for a C++ TrimError thrown outside trim() (the
+// translator in module.cpp), with .result (a TrimResult without its aircraft).
+[[noreturn]] void raise_trim_error(const TrimResult& r);
+// A copy of the scenario started from a trim (a fdmkit.TrimResult): apply_trim.
+ScenarioPtr scenario_with_trim(const Scenario& s, py::handle trim);
+
 void bind_io(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_batch(py::module_& m);
+void bind_analysis(py::module_& m);
+void bind_performance(py::module_& m);
 
 }  // namespace fdmkit::python

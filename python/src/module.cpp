@@ -1,12 +1,14 @@
 // The _fdmkit extension module. fdmkit::ModelError crosses as fdmkit.ModelError (a ValueError
 // subclass with file, line and key attributes), fdmkit::RunError as RuntimeError, same messages.
 #include "bindings.hpp"
+#include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/io/error.hpp"
 
 namespace py = pybind11;
 
 PYBIND11_MODULE(_fdmkit, m) {
-  m.doc() = "fdmkit native core: aircraft and scenario loading, Simulation, batch runs.";
+  m.doc() = "fdmkit native core: aircraft and scenario loading, Simulation, batch runs, trim, linear models,\n"
+            "modes, static stability and point-mass performance.";
   m.attr("__version__") = FDMKIT_VERSION;
   m.attr("git_revision") = FDMKIT_GIT_REV;
   m.attr("source_dir") = FDMKIT_SOURCE_DIR;
@@ -29,6 +31,12 @@ PYBIND11_MODULE(_fdmkit, m) {
       err.attr("line") = e.line();
       err.attr("key") = e.key();
       PyErr_SetObject(model_error, err.ptr());
+    } catch (const fdmkit::TrimError& e) {
+      try {
+        fdmkit::python::raise_trim_error(e.result());  // fdmkit.TrimError with .result
+      } catch (py::error_already_set& err) {
+        err.restore();  // set the fdmkit.TrimError as the current Python error
+      }
     } catch (const fdmkit::RunError& e) {
       PyErr_SetString(PyExc_RuntimeError, e.what());
     }
@@ -37,4 +45,6 @@ PYBIND11_MODULE(_fdmkit, m) {
   fdmkit::python::bind_io(m);
   fdmkit::python::bind_simulation(m);
   fdmkit::python::bind_batch(m);
+  fdmkit::python::bind_analysis(m);
+  fdmkit::python::bind_performance(m);
 }

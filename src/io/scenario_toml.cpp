@@ -186,18 +186,25 @@ void parse_input(TomlSection& sec, Scenario& s) {
 
 }  // namespace
 
-Scenario compile_scenario(const toml::table& table, const std::string& file, const std::string& base_dir) {
+Scenario compile_scenario(const toml::table& table, const std::string& file, const std::string& base_dir,
+                          AircraftModelPtr aircraft_model) {
   Scenario s;
   s.source_file = file;
   TomlSection root(table, file, "");
   s.name = root.string("name").value_or(fs::path(file).stem().string());
   root.string("description");
-  const std::string aircraft = root.require_string("aircraft");
-  fs::path ap(aircraft);
-  if (ap.is_relative()) ap = fs::path(base_dir) / ap;
-  s.aircraft_file = ap.lexically_normal().string();
-  if (!fs::exists(ap)) root.fail("aircraft", "aircraft file not found: " + s.aircraft_file);
-  s.aircraft = load_aircraft(s.aircraft_file);
+  if (aircraft_model) {
+    root.raw("aircraft");  // given: the table's aircraft (a path or an inline table) is not read
+    s.aircraft = std::move(aircraft_model);
+    s.aircraft_file = s.aircraft->source_file;
+  } else {
+    const std::string aircraft = root.require_string("aircraft");
+    fs::path ap(aircraft);
+    if (ap.is_relative()) ap = fs::path(base_dir) / ap;
+    s.aircraft_file = ap.lexically_normal().string();
+    if (!fs::exists(ap)) root.fail("aircraft", "aircraft file not found: " + s.aircraft_file);
+    s.aircraft = load_aircraft(s.aircraft_file);
+  }
   // Scenario-specific DAVE-ML inputs (autopilot modes and commands) on a copy of the model.
   if (auto dv = root.section("daveml")) s.aircraft = apply_daveml_scenario(*dv, s.aircraft);
 

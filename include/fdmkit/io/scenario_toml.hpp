@@ -10,7 +10,10 @@ namespace fdmkit {
 
 // Loads a scenario and the aircraft it names (a path relative to the scenario file).
 Scenario load_scenario(const std::string& path);
-// From a parsed table; `base_dir` resolves relative paths, `file` labels errors.
-Scenario compile_scenario(const toml::table& table, const std::string& file, const std::string& base_dir);
+// From a parsed table; `base_dir` resolves relative paths, `file` labels errors. With
+// `aircraft` given, that compiled model is used and the table's `aircraft` key is not read (it
+// may be absent), so one loaded (or dispersed) model serves many scenarios.
+Scenario compile_scenario(const toml::table& table, const std::string& file, const std::string& base_dir,
+                          AircraftModelPtr aircraft = nullptr);
 
 }  // namespace fdmkit

@@ -1,0 +1,444 @@
+#include "fdmkit/analysis/performance/report.hpp"
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "fdmkit/analysis/performance/performance.hpp"
+#include "fdmkit/io/error.hpp"
+#include "fdmkit/math/units.hpp"
+
+namespace fdmkit::performance {
+namespace {
+
+using nlohmann::json;
+using units::to_deg;
+
+struct Context {
+  const PerformanceModel& model;
+  const ReportOptions& opt;
+  Atmosphere atm;
+  double weight_n;
+};
+
+bool given(double v) { return !std::isnan(v); }
+double altitude(const Context& c, double fallback = 0.0) { return given(c.opt.alt_m) ? c.opt.alt_m : fallback; }
+
+const char* engine_name(EngineKind k) {
+  switch (k) {
+    case EngineKind::jet: return "jet";
+    case EngineKind::propeller: return "propeller";
+    case EngineKind::none: return "none";
+  }
+  return "none";
+}
+
+json header(const std::string& kind, const Context& c) {
+  return {{"command", "perf " + kind},
+          {"model", {{"name", c.model.name}, {"file", c.opt.file}, {"engine", engine_name(c.model.propulsion.kind)}}},
+          {"weight_n", c.weight_n},
+          {"temperature_offset_k", c.opt.temperature_offset_k}};
+}
+
+template <class T, class F>
+std::vector<double> column(const std::vector<T>& v, F f) {
+  std::vector<double> out;
+  out.reserve(v.size());
+  for (const T& x : v) out.push_back(f(x));
+  return out;
+}
+
+// ---------------------------------------------------------------- steady level flight
+
+json summary_json(const SteadyFlightSummary& s) {
+  return {{"alt_m", s.alt_m}, {"density_kgpm3", s.density}, {"stall_speed_mps", s.stall_speed_mps},
+          {"min_thrust_speed_mps", s.min_thrust_speed_mps}, {"min_thrust_n", s.min_thrust_n},
+          {"min_thrust_cl", s.min_thrust_cl}, {"min_thrust_at_stall", s.min_thrust_at_stall},
+          {"min_power_speed_mps", s.min_power_speed_mps}, {"min_power_w", s.min_power_w},
+          {"min_power_cl", s.min_power_cl}, {"min_power_at_stall", s.min_power_at_stall},
+          {"level_flight_possible", s.level_flight_possible},
+          {"min_level_speed_mps", s.min_level_speed_mps},
+          {"min_level_limited_by", to_string(s.min_level_limited_by)},
+          {"max_level_speed_mps", s.max_level_speed_mps},
+          {"max_level_limited_by", to_string(s.max_level_limited_by)},
+          {"max_level_speed_thrust_mps", s.max_level_speed_thrust_mps}};
+}
+
+json level_curve(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  const LevelFlightCurve curve = level_flight_curve(c.model, c.atm, h, c.weight_n, c.opt.points);
+  const CruiseSpeeds cs = best_cruise_speeds(c.model, c.atm, h, c.weight_n);
+  const auto& p = curve.points;
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["summary"] = summary_json(curve.summary);
+  j["best_range_tas_mps"] = cs.best_range_tas_mps;
+  j["best_endurance_tas_mps"] = cs.best_endurance_tas_mps;
+  j["range_criterion"] = cs.range_criterion;
+  j["endurance_criterion"] = cs.endurance_criterion;
+  j["max_speed_mps"] = c.model.max_speed_mps;
+  if (given(c.opt.tas_mps)) {
+    if (!(c.opt.tas_mps > 0)) throw ModelError("", 0, "tas_mps", "expected a speed > 0 m/s");
+    const LevelFlightPoint at = level_flight(c.model, c.atm, c.opt.tas_mps, h, c.weight_n);
+    j["at_tas"] = {{"tas_mps", at.tas_mps}, {"eas_mps", at.eas_mps}, {"mach", at.mach}, {"cl", at.cl},
+                   {"cd", at.cd}, {"lift_to_drag", at.lift_to_drag}, {"thrust_required_n", at.thrust_required_n},
+                   {"power_required_w", at.power_required_w}, {"thrust_available_n", at.thrust_available_n},
+                   {"power_available_w", at.power_available_w}, {"above_stall", at.above_stall}};
+  }
+  j["curve"] = {{"tas_mps", column(p, [](auto& x) { return x.tas_mps; })},
+                {"eas_mps", column(p, [](auto& x) { return x.eas_mps; })},
+                {"mach", column(p, [](auto& x) { return x.mach; })},
+                {"cl", column(p, [](auto& x) { return x.cl; })},
+                {"cd", column(p, [](auto& x) { return x.cd; })},
+                {"lift_to_drag", column(p, [](auto& x) { return x.lift_to_drag; })},
+                {"thrust_required_n", column(p, [](auto& x) { return x.thrust_required_n; })},
+                {"thrust_available_n", column(p, [](auto& x) { return x.thrust_available_n; })},
+                {"power_required_w", column(p, [](auto& x) { return x.power_required_w; })},
+                {"power_available_w", column(p, [](auto& x) { return x.power_available_w; })}};
+  return j;
+}
+
+// ---------------------------------------------------------------- stall
+
+json stall(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  const double max_alt = given(c.opt.max_alt_m) ? c.opt.max_alt_m : 12000.0;
+  const auto now = stall_speeds(c.model, c.atm, h, c.weight_n);
+  std::vector<double> alts;
+  for (int i = 0; i <= 48; ++i) alts.push_back(max_alt * i / 48.0);
+  std::vector<double> weights = {c.weight_n};
+  if (c.model.zero_fuel_weight_n() < c.weight_n) weights.push_back(c.model.zero_fuel_weight_n());
+  const auto sweep = stall_sweep(c.model, c.atm, alts, weights);
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["configurations"] = json::array();
+  for (const auto& s : now)
+    j["configurations"].push_back({{"configuration", s.configuration}, {"flap_deflection_deg", s.flap_deflection_deg},
+                                   {"cl_max", s.cl_max}, {"tas_mps", s.tas_mps}, {"eas_mps", s.eas_mps}});
+  json series = json::array();
+  for (size_t i = 0; i < sweep.size(); i += alts.size()) {
+    std::vector<double> v, e;
+    for (size_t k = 0; k < alts.size(); ++k) {
+      v.push_back(sweep[i + k].tas_mps);
+      e.push_back(sweep[i + k].eas_mps);
+    }
+    series.push_back({{"configuration", sweep[i].configuration}, {"weight_n", sweep[i].weight_n},
+                      {"tas_mps", v}, {"eas_mps", e}});
+  }
+  j["sweep"] = {{"alt_m", alts}, {"series", series}};
+  return j;
+}
+
+// ---------------------------------------------------------------- (L/D)max and the polar
+
+json ld(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  const auto& m = c.model;
+  const LiftToDragMax best = max_lift_to_drag(m, c.atm, h, c.weight_n);
+  const CruiseSpeeds cs = best_cruise_speeds(m, c.atm, h, c.weight_n);
+  std::vector<double> cl, cd, e;
+  for (int i = 0; i < c.opt.points; ++i) {
+    const double x = m.cl_min + (m.cl_max - m.cl_min) * i / (c.opt.points - 1);
+    cl.push_back(x);
+    cd.push_back(m.drag_coefficient(x, best.tas_mps, h));
+    e.push_back(x / cd.back());
+  }
+  auto at_cl = [&](double x) {
+    const double d = m.drag_coefficient(x, best.tas_mps, h);
+    return json{{"cl", x}, {"cd", d}, {"lift_to_drag", x / d}};
+  };
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["lift_to_drag_max"] = {{"lift_to_drag", best.lift_to_drag}, {"cl", best.cl}, {"cd", best.cd},
+                           {"tas_mps", best.tas_mps}, {"eas_mps", best.eas_mps}, {"at_stall", best.at_stall}};
+  j["best_range"] = at_cl(cs.best_range_cl);
+  j["best_range"]["tas_mps"] = cs.best_range_tas_mps;
+  j["best_range"]["criterion"] = cs.range_criterion;
+  j["best_endurance"] = at_cl(cs.best_endurance_cl);
+  j["best_endurance"]["tas_mps"] = cs.best_endurance_tas_mps;
+  j["best_endurance"]["criterion"] = cs.endurance_criterion;
+  j["cl_max"] = m.cl_max;
+  j["cl_min"] = m.cl_min;
+  j["polar"] = {{"cl", cl}, {"cd", cd}, {"lift_to_drag", e}};
+  return j;
+}
+
+// ---------------------------------------------------------------- range and endurance
+
+json cruise_report(const std::string& kind, const Context& c) {
+  const bool range = kind == "range";
+  const double h = altitude(c, c.model.cruise_altitude_m);
+  const CruiseSpeeds cs = best_cruise_speeds(c.model, c.atm, h, c.weight_n);
+  CruiseOptions o;
+  o.alt_m = h;
+  if (c.opt.schedule == "constant-cl") o.schedule = SpeedSchedule::constant_cl;
+  else if (c.opt.schedule == "constant-speed") o.schedule = SpeedSchedule::constant_speed;
+  else throw ModelError("", 0, "schedule", "expected constant-cl or constant-speed, got '" + c.opt.schedule + "'");
+  o.cl = given(c.opt.cl) ? c.opt.cl : (range ? cs.best_range_cl : cs.best_endurance_cl);
+  o.tas_mps = given(c.opt.tas_mps) ? c.opt.tas_mps : (range ? cs.best_range_tas_mps : cs.best_endurance_tas_mps);
+  o.start_weight_n = c.weight_n;
+  o.fuel_kg = c.opt.fuel_kg;
+  o.dt_s = c.opt.dt_s;
+  const CruiseResult r = cruise(c.model, c.atm, o);
+  const auto& hist = r.history;
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["schedule"] = to_string(r.schedule);
+  j["dt_s"] = o.dt_s;
+  j["result"] = {{"start_weight_n", r.start_weight_n}, {"end_weight_n", r.end_weight_n},
+                 {"start_tas_mps", r.start_tas_mps}, {"end_tas_mps", r.end_tas_mps},
+                 {"start_cl", r.start_cl}, {"end_cl", r.end_cl},
+                 {"closed_form_available", r.closed_form_available},
+                 {"breguet_range_m", r.breguet_range_m}, {"breguet_endurance_s", r.breguet_endurance_s},
+                 {"cruise_climb_range_m", r.cruise_climb_range_m},
+                 {"integrated_range_m", r.integrated_range_m}, {"integrated_endurance_s", r.integrated_endurance_s},
+                 {"range_difference_m", r.range_difference_m}, {"endurance_difference_s", r.endurance_difference_s},
+                 {"steps", r.steps}, {"thrust_limited", r.thrust_limited}, {"stall_limited", r.stall_limited}};
+  j["history"] = {{"time_s", column(hist, [](auto& x) { return x.time_s; })},
+                  {"distance_m", column(hist, [](auto& x) { return x.distance_m; })},
+                  {"mass_kg", column(hist, [](auto& x) { return x.mass_kg; })},
+                  {"tas_mps", column(hist, [](auto& x) { return x.tas_mps; })},
+                  {"cl", column(hist, [](auto& x) { return x.cl; })},
+                  {"thrust_n", column(hist, [](auto& x) { return x.thrust_n; })}};
+  return j;
+}
+
+// ---------------------------------------------------------------- glide
+
+json glide(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  if (!(c.opt.height_m >= 0)) throw ModelError("", 0, "height_m", "expected a height >= 0 m");
+  const GlideCurve g = glide_curve(c.model, c.atm, h, c.weight_n, c.opt.height_m, c.opt.points);
+  const auto& s = g.summary;
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["summary"] = {{"stall_speed_mps", s.stall_speed_mps}, {"max_lift_to_drag", s.max_lift_to_drag},
+                  {"min_glide_angle_deg", to_deg(s.min_glide_angle_rad)}, {"best_glide_tas_mps", s.best_glide_tas_mps},
+                  {"best_glide_cl", s.best_glide_cl}, {"best_glide_sink_mps", s.best_glide_sink_mps},
+                  {"best_glide_horizontal_speed_mps", s.best_glide_tas_mps * std::cos(s.min_glide_angle_rad)},
+                  {"min_sink_mps", s.min_sink_mps}, {"min_sink_tas_mps", s.min_sink_tas_mps},
+                  {"min_sink_cl", s.min_sink_cl}, {"min_sink_at_stall", s.min_sink_at_stall},
+                  {"height_m", s.height_m}, {"glide_distance_m", s.glide_distance_m},
+                  {"glide_distance_energy_m", s.glide_distance_energy_m},
+                  {"glide_distance_integrated_m", s.glide_distance_integrated_m},
+                  {"glide_time_integrated_s", s.glide_time_integrated_s},
+                  {"glide_distance_difference_m", s.glide_distance_difference_m}};
+  const auto& p = g.points;
+  j["curve"] = {{"tas_mps", column(p, [](auto& x) { return x.tas_mps; })},
+                {"horizontal_speed_mps", column(p, [](auto& x) { return x.horizontal_speed_mps; })},
+                {"sink_rate_mps", column(p, [](auto& x) { return x.sink_rate_mps; })},
+                {"glide_angle_deg", column(p, [](auto& x) { return to_deg(x.glide_angle_rad); })},
+                {"lift_to_drag", column(p, [](auto& x) { return x.lift_to_drag; })}};
+  return j;
+}
+
+// ---------------------------------------------------------------- level turn
+
+json turn_json(const LevelTurn& t) {
+  return json{{"tas_mps", t.tas_mps}, {"load_factor", t.load_factor}, {"bank_deg", to_deg(t.bank_rad)},
+              {"radius_m", t.radius_m}, {"rate_degps", to_deg(t.rate_radps)}, {"cl", t.cl},
+              {"thrust_required_n", t.thrust_required_n}, {"thrust_available_n", t.thrust_available_n},
+              {"within_stall", t.within_stall}, {"within_structure", t.within_structure}, {"within_thrust", t.within_thrust}};
+}
+
+json turn(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  const auto& m = c.model;
+  if (given(c.opt.bank_deg) && given(c.opt.load_factor))
+    throw ModelError("", 0, "bank_deg", "give the bank angle or the load factor, not both");
+  double n = 2.0;
+  if (given(c.opt.load_factor)) n = c.opt.load_factor;
+  else if (given(c.opt.bank_deg)) {
+    if (!(c.opt.bank_deg > 0 && c.opt.bank_deg < 90))
+      throw ModelError("", 0, "bank_deg", "expected a bank angle in (0, 90) deg");
+    n = 1.0 / std::cos(units::deg(c.opt.bank_deg));
+  }
+  if (!(n > 1)) throw ModelError("", 0, "load_factor", "expected a load factor > 1");
+  const TurnEnvelope env = turn_envelope(m, c.atm, h, c.weight_n, c.opt.points);
+  const double v_min = stall_speed_mps(m, c.atm, h, c.weight_n, n);
+  const LevelTurn at_min = level_turn(m, c.atm, v_min, h, c.weight_n, n);
+  const auto& p = env.points;
+  std::vector<double> rr, rw;
+  std::vector<bool> inst, sust;
+  for (const auto& x : p) {
+    const LevelTurn t = level_turn(m, c.atm, x.tas_mps, h, c.weight_n, n);
+    rr.push_back(t.radius_m);
+    rw.push_back(to_deg(t.rate_radps));
+    inst.push_back(n <= x.n_instantaneous * (1 + 1e-12));
+    sust.push_back(n <= x.n_sustained * (1 + 1e-12));
+  }
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["request"] = {{"load_factor", n}, {"bank_deg", to_deg(std::acos(1.0 / n))},
+                  {"min_speed_mps", v_min}, {"at_min_speed", turn_json(at_min)}};
+  if (given(c.opt.tas_mps)) j["request"]["at_tas"] = turn_json(level_turn(m, c.atm, c.opt.tas_mps, h, c.weight_n, n));
+  j["envelope"] = {{"stall_speed_mps", env.stall_speed_mps}, {"corner_speed_mps", env.corner_speed_mps},
+                   {"limit_load_factor", m.limit_load_factor_positive},
+                   {"max_rate_instantaneous_degps", to_deg(env.max_rate_instantaneous_radps)},
+                   {"max_rate_instantaneous_tas_mps", env.max_rate_instantaneous_tas_mps},
+                   {"min_radius_instantaneous_m", env.min_radius_instantaneous_m},
+                   {"min_radius_instantaneous_tas_mps", env.min_radius_instantaneous_tas_mps},
+                   {"max_rate_sustained_degps", to_deg(env.max_rate_sustained_radps)},
+                   {"max_rate_sustained_tas_mps", env.max_rate_sustained_tas_mps},
+                   {"min_radius_sustained_m", env.min_radius_sustained_m},
+                   {"min_radius_sustained_tas_mps", env.min_radius_sustained_tas_mps}};
+  j["curve"] = {{"tas_mps", column(p, [](auto& x) { return x.tas_mps; })},
+                {"n_stall", column(p, [](auto& x) { return x.n_stall; })},
+                {"n_structure", column(p, [](auto& x) { return x.n_structure; })},
+                {"n_thrust", column(p, [](auto& x) { return x.n_thrust; })},
+                {"n_instantaneous", column(p, [](auto& x) { return x.n_instantaneous; })},
+                {"n_sustained", column(p, [](auto& x) { return x.n_sustained; })},
+                {"rate_instantaneous_degps", column(p, [](auto& x) { return to_deg(x.max_rate_instantaneous_radps); })},
+                {"rate_sustained_degps", column(p, [](auto& x) { return to_deg(x.max_rate_sustained_radps); })},
+                {"radius_instantaneous_m", column(p, [](auto& x) { return x.min_radius_instantaneous_m; })},
+                {"radius_sustained_m", column(p, [](auto& x) { return x.min_radius_sustained_m; })},
+                {"requested_radius_m", rr}, {"requested_rate_degps", rw},
+                {"requested_instantaneous_ok", inst}, {"requested_sustained_ok", sust}};
+  return j;
+}
+
+// ---------------------------------------------------------------- pull-up and push-over
+
+json pullup(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  const auto& m = c.model;
+  const double n = given(c.opt.load_factor) ? c.opt.load_factor : m.limit_load_factor_positive;
+  const double np = given(c.opt.push_load_factor) ? c.opt.push_load_factor : m.limit_load_factor_negative;
+  const SpeedInterval iv = speed_interval(m, c.atm, h, c.weight_n);
+  const double hi = m.max_dive_speed_mps > iv.lower_mps ? m.max_dive_speed_mps : iv.upper_mps;
+  std::vector<VerticalManoeuvre> up, push, down;
+  for (int i = 0; i < c.opt.points; ++i) {
+    const double v = iv.lower_mps + (hi - iv.lower_mps) * i / (c.opt.points - 1);
+    up.push_back(pull_up(m, c.atm, v, h, c.weight_n, n));
+    push.push_back(push_over(m, c.atm, v, h, c.weight_n, np));
+    down.push_back(pull_down(m, c.atm, v, h, c.weight_n, n));
+  }
+  // Slowest speed for each manoeuvre: where the lift coefficient reaches CLmax (or CLmin).
+  const double v_up = stall_speed_mps(m, c.atm, h, c.weight_n, n);
+  const double v_push = np < 0 ? stall_speed_mps(m, c.atm, h, c.weight_n, np, m.cl_min) : iv.lower_mps;
+  auto pack = [](const std::vector<VerticalManoeuvre>& v) {
+    std::vector<bool> ok;
+    for (const auto& x : v) ok.push_back(x.within_stall && x.within_structure);
+    return json{{"radius_m", column(v, [](auto& x) { return x.radius_m; })},
+                {"rate_degps", column(v, [](auto& x) { return to_deg(x.rate_radps); })},
+                {"feasible", ok}};
+  };
+  auto one = [](const VerticalManoeuvre& x) {
+    return json{{"tas_mps", x.tas_mps}, {"load_factor", x.load_factor}, {"radius_m", x.radius_m},
+                {"rate_degps", to_deg(x.rate_radps)}};
+  };
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["load_factor"] = n;
+  j["push_load_factor"] = np;
+  j["stall_speed_mps"] = iv.lower_mps;
+  j["min_speed"] = {{"pull_up", one(pull_up(m, c.atm, v_up, h, c.weight_n, n))},
+                    {"push_over", one(push_over(m, c.atm, v_push, h, c.weight_n, np))},
+                    {"pull_down", one(pull_down(m, c.atm, v_up, h, c.weight_n, n))}};
+  j["curve"] = {{"tas_mps", column(up, [](auto& x) { return x.tas_mps; })},
+                {"pull_up", pack(up)}, {"push_over", pack(push)}, {"pull_down", pack(down)}};
+  return j;
+}
+
+// ---------------------------------------------------------------- V-n diagram
+
+json vn(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  const VnDiagram d = vn_diagram(c.model, c.atm, h, c.weight_n, c.opt.points);
+  auto pts = [](const std::vector<VnPoint>& v) {
+    return json{{"tas_mps", column(v, [](auto& x) { return x.tas_mps; })},
+                {"eas_mps", column(v, [](auto& x) { return x.eas_mps; })},
+                {"load_factor", column(v, [](auto& x) { return x.load_factor; })}};
+  };
+  const double sqrt_sigma = std::sqrt(d.density / kSeaLevelDensity);
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["density_kgpm3"] = d.density;
+  j["speeds"] = {{"stall_speed_mps", d.stall_speed_mps}, {"negative_stall_speed_mps", d.negative_stall_speed_mps},
+                 {"corner_speed_mps", d.corner_speed_mps}, {"negative_corner_speed_mps", d.negative_corner_speed_mps},
+                 {"cruise_speed_mps", d.cruise_speed_mps}, {"dive_speed_mps", d.dive_speed_mps},
+                 {"corner_speed_eas_mps", d.corner_speed_mps * sqrt_sigma}};
+  j["limits"] = {{"positive", d.limit_positive}, {"negative", d.limit_negative}};
+  j["upper"] = pts(d.upper);
+  j["lower"] = pts(d.lower);
+  j["gust"] = {{"regulation", "14 CFR 23.341(c) gust formula, 23.333(c) gust velocities"},
+               {"mean_chord_m", d.mean_chord_m}, {"lift_curve_slope_per_rad", d.lift_curve_slope_per_rad},
+               {"mass_ratio", d.mass_ratio}, {"alleviation_factor", d.alleviation_factor},
+               {"cruise", {{"ude_eas_mps", d.gust_cruise.ude_eas_mps}, {"tas_mps", d.gust_cruise.speed_tas_mps},
+                           {"delta_n", d.gust_cruise.delta_n}}},
+               {"dive", {{"ude_eas_mps", d.gust_dive.ude_eas_mps}, {"tas_mps", d.gust_dive.speed_tas_mps},
+                         {"delta_n", d.gust_dive.delta_n}}}};
+  j["max_load_factor"] = d.max_load_factor;
+  j["min_load_factor"] = d.min_load_factor;
+  return j;
+}
+
+// ---------------------------------------------------------------- climb and ceilings
+
+json climb(const std::string& kind, const Context& c) {
+  const double h = altitude(c);
+  const ClimbCurve cc = climb_curve(c.model, c.atm, h, c.weight_n, c.opt.points);
+  const auto& s = cc.summary;
+  const auto& p = cc.points;
+  json j = header(kind, c);
+  j["alt_m"] = h;
+  j["summary"] = {{"stall_speed_mps", s.stall_speed_mps}, {"best_climb_tas_mps", s.best_climb_tas_mps},
+                  {"max_rate_of_climb_mps", s.max_rate_of_climb_mps}, {"best_angle_tas_mps", s.best_angle_tas_mps},
+                  {"max_climb_angle_deg", to_deg(s.max_climb_angle_rad)}, {"rate_at_best_angle_mps", s.rate_at_best_angle_mps},
+                  {"best_angle_at_stall", s.best_angle_at_stall}};
+  j["curve"] = {{"tas_mps", column(p, [](auto& x) { return x.tas_mps; })},
+                {"rate_of_climb_mps", column(p, [](auto& x) { return x.rate_of_climb_mps; })},
+                {"climb_angle_deg", column(p, [](auto& x) { return to_deg(x.climb_angle_rad); })}};
+  return j;
+}
+
+json ceiling(const std::string& kind, const Context& c) {
+  if (!c.model.has_engine()) throw ModelError(c.model.source_file, 0, "engine", "ceilings need an engine");
+  const double max_alt = given(c.opt.max_alt_m) ? c.opt.max_alt_m : 30000.0;
+  const Ceilings cl = ceilings(c.model, c.atm, c.weight_n, max_alt);
+  const auto& p = cl.profile;
+  json j = header(kind, c);
+  j["max_alt_m"] = max_alt;
+  j["ceilings"] = {{"absolute_found", cl.absolute_found}, {"absolute_m", cl.absolute_m},
+                   {"service_found", cl.service_found}, {"service_m", cl.service_m},
+                   {"service_rate_of_climb_mps", kServiceCeilingClimbRate},
+                   {"time_to_service_ceiling_s", cl.time_to_service_ceiling_s}};
+  j["profile"] = {{"alt_m", column(p, [](auto& x) { return x.alt_m; })},
+                  {"max_rate_of_climb_mps", column(p, [](auto& x) { return x.max_rate_of_climb_mps; })},
+                  {"best_climb_tas_mps", column(p, [](auto& x) { return x.best_climb_tas_mps; })}};
+  return j;
+}
+
+using Builder = std::function<json(const std::string&, const Context&)>;
+
+const std::map<std::string, Builder>& builders() {
+  static const std::map<std::string, Builder> b = {
+      {"thrust-curve", level_curve}, {"power-curve", level_curve}, {"stall", stall},   {"ld", ld},
+      {"range", cruise_report},      {"endurance", cruise_report}, {"glide", glide},   {"turn", turn},
+      {"pullup", pullup},            {"vn", vn},                   {"climb", climb},   {"ceiling", ceiling}};
+  return b;
+}
+
+}  // namespace
+
+const std::vector<std::string>& report_kinds() {
+  static const std::vector<std::string> k = {"thrust-curve", "power-curve", "stall",  "ld", "range", "endurance",
+                                             "glide",        "turn",        "pullup", "vn", "climb", "ceiling"};
+  return k;
+}
+
+nlohmann::json report(const std::string& kind, const PerformanceModel& model, const ReportOptions& opt) {
+  const auto it = builders().find(kind);
+  if (it == builders().end()) {
+    std::string known;
+    for (const auto& k : report_kinds()) known += (known.empty() ? "" : ", ") + k;
+    throw ModelError("", 0, "kind", "unknown performance analysis '" + kind + "'; expected one of " + known);
+  }
+  const double w = std::isnan(opt.weight_n) ? model.weight_n : opt.weight_n;
+  if (!(w > 0)) throw ModelError("", 0, "weight_n", "expected a weight > 0 N");
+  if (opt.points < 2 || opt.points > 100000) throw ModelError("", 0, "points", "expected 2 to 100000");
+  const Context c{model, opt, Atmosphere(opt.temperature_offset_k), w};
+  return it->second(kind, c);
+}
+
+}  // namespace fdmkit::performance
