@@ -295,6 +295,13 @@ py::object linearize_py(py::handle source, const std::string& subset_name_, cons
   return out;
 }
 
+// A sub-model keeps the TrimResult of the model it was cut from.
+py::object with_trim_of(py::handle parent, LinearModel sub) {
+  py::object out = py::cast(std::move(sub));
+  out.attr("trim") = py::getattr(parent, "trim", py::none());
+  return out;
+}
+
 py::array_t<std::complex<double>> complex_array(const std::vector<std::complex<double>>& v) {
   py::array_t<std::complex<double>> a(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), a.mutable_data());
@@ -512,13 +519,15 @@ void bind_analysis(py::module_& m) {
       .def_property_readonly("attitude", [](const LinearModel& l) {
         return std::string(l.attitude == AttitudeForm::Euler ? "euler" : "quaternion");
       })
-      .def("longitudinal", [](const LinearModel& l, bool with_position) { return subset(l, Subset::Longitudinal, with_position); },
-           py::arg("with_position") = false,
+      .def("longitudinal", [](py::object self, bool with_position) {
+             return with_trim_of(self, subset(self.cast<const LinearModel&>(), Subset::Longitudinal, with_position));
+           }, py::arg("with_position") = false,
            "u, w, q, theta [, alt]; elevator, throttle (outputs kept). Euler attitude only.")
-      .def("lateral", [](const LinearModel& l, bool with_position) { return subset(l, Subset::Lateral, with_position); },
-           py::arg("with_position") = false, "v, p, r, phi [, psi]; aileron, rudder (outputs kept).")
-      .def("select", [](const LinearModel& l, const std::vector<std::string>& s, const std::vector<std::string>& i) {
-             return select(l, s, i);
+      .def("lateral", [](py::object self, bool with_position) {
+             return with_trim_of(self, subset(self.cast<const LinearModel&>(), Subset::Lateral, with_position));
+           }, py::arg("with_position") = false, "v, p, r, phi [, psi]; aileron, rudder (outputs kept).")
+      .def("select", [](py::object self, const std::vector<std::string>& s, const std::vector<std::string>& i) {
+             return with_trim_of(self, select(self.cast<const LinearModel&>(), s, i));
            }, py::arg("states"), py::arg("inputs"), "Any states and inputs by name (outputs kept).")
       .def("transfer_function", [](const LinearModel& l, const std::string& input, const std::string& output) {
              return transfer_function(l, input, output);

@@ -100,7 +100,7 @@ def test_navion_matrices_match_the_published_derivatives(navion_reference):
     assert_matrix_close(lon.B[:, lon.input_names.index("elevator_rad")], b_long, 1e-4, 1e-7)
     assert_matrix_close(lat.A, a_lat, 1e-4, 1e-7)
     assert_matrix_close(lat.B, b_lat, 1e-4, 1e-7)
-    assert navion_reference.trim is None  # untrimmed
+    assert navion_reference.trim is None and lon.trim is None  # untrimmed
 
 
 def by_kind(modes):
@@ -166,7 +166,7 @@ def test_transfer_function_poles_are_the_eigenvalues_of_a(fm, navion_reference):
 
 def test_linear_model_about_a_trim_is_the_commands(fm, cli):
     lm = fm.linearize(NAVION_TRIM)
-    assert lm.trim is not None and lm.trim.converged
+    assert lm.trim is not None and lm.trim.converged and lm.lateral().trim is lm.trim
     np.testing.assert_allclose(lm.xdot0[:6], 0.0, atol=1e-8)  # a trim: no accelerations
     j = json.loads(run_cli(cli, "linearize", NAVION_TRIM, "--json").stdout)
     assert lm.state_names == j["model"]["states"]
