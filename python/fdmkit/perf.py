@@ -20,8 +20,16 @@ __all__ = ["load", "report", "kinds", "plot", "thrust_curve", "power_curve", "st
 
 
 def load(source, file="<dict>"):
-    """A PerformanceModel from a parameter file or a dict (errors: fdmkit.ModelError naming the key)."""
-    return _native().load_performance_model(source, file)
+    """A PerformanceModel from a parameter file or a dict (errors: fdmkit.ModelError naming the key).
+    An aircraft model file is refused with that reason: route 1a is not built yet."""
+    fm = _native()
+    if not isinstance(source, (dict, fm.PerformanceModel)):
+        d = fm.read_toml(source)
+        if "mass" in d or "aero" in d:
+            raise fm.ModelError(f"{source}: an aircraft model, not a performance parameter set; performance "
+                                "from a full aircraft model (route 1a) is not built yet: use a parameter set "
+                                "(aircraft/perf/*.toml, docs/performance_parameters.md)")
+    return fm.load_performance_model(source, file)
 
 
 def kinds():

@@ -294,6 +294,23 @@ def test_a_simulation_started_from_the_trim_stays_there(fm):
     assert s2.base_controls["throttle_frac"] == t.throttle_frac
 
 
+def test_trims_on_threads_equal_serial_trims(fm):
+    # The GIL is released while C++ trims: threads share one Scenario and its immutable model,
+    # and each trim must come out exactly as when run alone.
+    from concurrent.futures import ThreadPoolExecutor
+    d = fm.read_toml(AEROSONDE_TRIM)
+    d.pop("trim", None)
+    s = fm.load_scenario(d, base_dir=str(AEROSONDE_TRIM.parent))
+    speeds = [18.0 + i for i in range(12)]
+    def one(v):
+        t = fm.trim(s, tas_mps=v)
+        return t.state.tobytes(), t.controls, t.residuals, t.iterations
+    serial = [one(v) for v in speeds]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        threaded = list(pool.map(one, speeds))
+    assert threaded == serial
+
+
 # ------------------------------------------------------------------ one aircraft, many scenarios
 
 def test_a_given_aircraft_is_used_without_reading_the_scenarios(fm):
@@ -408,6 +425,8 @@ def test_perf_errors_name_the_option(fm):
         fm.perf.report("loop", JET)
     with pytest.raises(fm.ModelError, match="weight_n"):
         fm.perf.vn(JET, weight_n=-1.0)
+    with pytest.raises(fm.ModelError, match="not a performance parameter set"):
+        fm.perf.load(NAVION)
     sailplane = ROOT / "aircraft" / "perf" / "sailplane.toml"
     with pytest.raises(fm.ModelError, match="engine"):
         fm.perf.range(sailplane)
