@@ -28,9 +28,7 @@ def main(argv):
     root = pathlib.Path(__file__).resolve().parents[1]
     path = argv[1] if len(argv) > 1 else str(root / "scenarios" / "aerosonde_trim.toml")
     seconds = float(argv[2]) if len(argv) > 2 else 2.0
-    d = fdmkit.read_toml(path)
-    d.pop("trim", None)
-    scenario = fdmkit.load_scenario(d, base_dir=str(pathlib.Path(path).parent))
+    scenario = fdmkit.load_scenario(path)
     speeds = [20.0 + 0.5 * i for i in range(21)]
     trims, n = rate(lambda i: fdmkit.trim(scenario, tas_mps=speeds[i % len(speeds)]), seconds)
     print(f"trim:      {trims:9.1f} per second ({n} trims, {scenario.aircraft.name})")

@@ -9,13 +9,14 @@
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 
-#include "analysis_cli.hpp"  // cli/: trim_json, linear_json, tf_json, modes_json
+#include "analysis_cli.hpp"  // cli/: linear_json, tf_json, modes_json
 #include "bindings.hpp"
 #include "fdmkit/analysis/linearize.hpp"
 #include "fdmkit/analysis/local_state.hpp"
 #include "fdmkit/analysis/modes.hpp"
 #include "fdmkit/analysis/stability_report.hpp"
 #include "fdmkit/analysis/trim.hpp"
+#include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/trim_toml.hpp"
 #include "fdmkit/math/units.hpp"
@@ -55,9 +56,10 @@ const char* failure_name(TrimFailure f) {
   return "?";
 }
 
-[[noreturn]] void raise_trim(PyTrim t) {
-  py::object err = py::reinterpret_steal<py::object>(
-      PyObject_CallFunction(trim_error_type, "s", ("trim failed: " + t.r.reason).c_str()));
+// `message` as the C++ TrimError words it ("FILE: [trim]: trim failed: REASON").
+[[noreturn]] void raise_trim(PyTrim t, const std::string& message = "") {
+  const std::string text = message.empty() ? "trim failed: " + t.r.reason : message;
+  py::object err = py::reinterpret_steal<py::object>(PyObject_CallFunction(trim_error_type, "s", text.c_str()));
   if (!err) throw py::error_already_set();
   err.attr("reason") = t.r.reason;
   err.attr("failure") = failure_name(t.r.failure);
@@ -88,6 +90,7 @@ Loaded load_for_analysis(py::handle source, py::handle aircraft) {
     }
   } else {
     l.scenario = scenario_from(source, "", aircraft, "<dict>");
+    if (l.scenario->trim) l.section = l.scenario->trim->request;  // its [trim] section, solved by the loader
   }
   return l;
 }
@@ -331,7 +334,7 @@ const char* kTrimDoc =
     "Trims the scenario's aircraft: the state and controls at which the body-axis accelerations\n"
     "vanish for a flight condition (bounded Levenberg-Marquardt on the derivatives), like\n"
     "`fdmkit trim`.\n\n"
-    "scenario: a Scenario, a scenario file (its [trim] section is the default condition) or a dict.\n"
+    "scenario: a Scenario, a scenario file or a dict (its [trim] section is the default condition).\n"
     "Without condition keywords: the file's [trim] section, else straight and level at the initial\n"
     "airspeed (TAS), altitude and heading. Condition keywords (the [trim] section's keys):\n"
     "  kind: straight_level, climb, level_turn, pullup, steady_sideslip, on_ground (default: the\n"
@@ -350,13 +353,19 @@ const char* kTrimDoc =
 
 }  // namespace
 
-void raise_trim_error(const TrimResult& r) { raise_trim(PyTrim{r, nullptr}); }
+void raise_trim_error(const TrimResult& r, const std::string& message) { raise_trim(PyTrim{r, nullptr}, message); }
+
+py::object scenario_trim(const Scenario& s) {
+  if (!s.trim) return py::none();
+  return py::cast(PyTrim{*s.trim, s.aircraft});
+}
 
 ScenarioPtr scenario_with_trim(const Scenario& s, py::handle trim) {
   const PyTrim& t = trim.cast<const PyTrim&>();
   if (!t.r.converged) throw ModelError("", 0, "trim", "this trim did not converge: " + t.r.reason);
   auto out = std::make_shared<Scenario>(s);
   apply_trim(*out, t.r);
+  out->trim = std::make_shared<const TrimResult>(t.r);  // recorded like a [trim] section's
   return out;
 }
 
@@ -391,7 +400,7 @@ void bind_analysis(py::module_& m) {
                              "control_saturated or not_zeroed.")
       .def_property_readonly("reason", [](const PyTrim& t) { return t.r.reason; }, "Why it failed ('' when converged).")
       .def_property_readonly("kind", [](const PyTrim& t) { return std::string(trim_kind_name(t.r.request.kind)); })
-      .def_property_readonly("request", [](const PyTrim& t) { return json_to_py(cli::trim_json(t.r)["request"]); },
+      .def_property_readonly("request", [](const PyTrim& t) { return json_to_py(trim_to_json(t.r)["request"]); },
                              "The condition asked for, as the [trim] section's keys.")
       .def_property_readonly("iterations", [](const PyTrim& t) { return t.r.iterations; })
       .def_property_readonly("at_limits", [](const PyTrim& t) { return t.r.at_limits; },
@@ -465,13 +474,13 @@ void bind_analysis(py::module_& m) {
         for (auto n : kLocalStateNames) v.emplace_back(n);
         return v;
       })
-      .def_property_readonly("initial", [](const PyTrim& t) { return json_to_py(cli::trim_json(t.r)["initial"]); },
+      .def_property_readonly("initial", [](const PyTrim& t) { return json_to_py(trim_to_json(t.r)["initial"]); },
                              "The trim as a scenario initial condition (NED).")
       .def_property_readonly("aircraft", [](const PyTrim& t) -> py::object {
         if (!t.model) return py::none();
         return py::cast(Aircraft{t.model});
       })
-      .def("to_dict", [](const PyTrim& t) { return json_to_py(cli::trim_json(t.r)); },
+      .def("to_dict", [](const PyTrim& t) { return json_to_py(trim_to_json(t.r)); },
            "The `trim` object of `fdmkit trim --json`: converged, request, air, attitude, controls, thrust_n,\n"
            "nz, cl, cd, residuals, iterations, at_limits, initial.")
       .def("__repr__", [](const PyTrim& t) {

@@ -283,6 +283,9 @@ void bind_io(py::module_& m) {
       .def("initial_state", [](const Scenario& s) { return state_to_array(initial_state(s.env.earth, s.initial)); },
            "The 64-element state at the initial condition (layout: Simulation.state).")
       .def("copy", [](const Scenario& s) { return std::make_shared<Scenario>(s); })
+      .def_property_readonly("trim", &scenario_trim,
+                             "The TrimResult the scenario starts from (its [trim] section, solved by the\n"
+                             "loader, or with_trim), or None.")
       .def("with_trim", [](const Scenario& s, py::handle trim) { return scenario_with_trim(s, trim); }, py::arg("trim"),
            "A copy starting from a TrimResult (fdmkit.trim): its attitude, velocity, rates, altitude and\n"
            "base controls (latitude and longitude stay).")

@@ -61,10 +61,12 @@ py::dict controls_to_dict(const Controls& u);
 py::object json_to_py(const nlohmann::json& j);
 
 // fdmkit.TrimError (bind_analysis.cpp): raises it for a C++ TrimError thrown outside trim() (the
-// translator in module.cpp), with .result (a TrimResult without its aircraft).
-[[noreturn]] void raise_trim_error(const TrimResult& r);
+// translator in module.cpp), with its message and .result (a TrimResult without its aircraft).
+[[noreturn]] void raise_trim_error(const TrimResult& r, const std::string& message);
 // A copy of the scenario started from a trim (a fdmkit.TrimResult): apply_trim.
 ScenarioPtr scenario_with_trim(const Scenario& s, py::handle trim);
+// The TrimResult the scenario starts from (its [trim] section, or with_trim), or None.
+py::object scenario_trim(const Scenario& s);
 
 void bind_io(py::module_& m);
 void bind_simulation(py::module_& m);

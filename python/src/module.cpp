@@ -33,7 +33,7 @@ PYBIND11_MODULE(_fdmkit, m) {
       PyErr_SetObject(model_error, err.ptr());
     } catch (const fdmkit::TrimError& e) {
       try {
-        fdmkit::python::raise_trim_error(e.result());  // fdmkit.TrimError with .result
+        fdmkit::python::raise_trim_error(e.result(), e.what());  // fdmkit.TrimError with .result
       } catch (py::error_already_set& err) {
         err.restore();  // set the fdmkit.TrimError as the current Python error
       }

@@ -274,13 +274,27 @@ def test_a_trim_below_the_stall_speed_raises_trim_error(fm):
     assert r.failure == "below_stall" and r.reason == e.reason
 
 
+def test_a_failing_trim_section_raises_trim_error_naming_the_file(fm):
+    d = fm.read_toml(AEROSONDE_TRIM)
+    d["trim"]["tas_mps"] = 9.0
+    with pytest.raises(fm.TrimError) as info:
+        fm.load_scenario(d, base_dir=str(AEROSONDE_TRIM.parent), file="slow.toml")
+    assert "slow.toml: [trim]: trim failed: requested speed 9.00 m/s (TAS) is below the stall speed" in str(info.value)
+    assert info.value.failure == "below_stall" and not info.value.result.converged
+
+
 def test_a_simulation_started_from_the_trim_stays_there(fm):
     t = fm.trim(NAVION_TRIM)
-    # The file's [trim] section is for the trim commands: the scenario itself is built from the
-    # same keys without it.
-    d = fm.read_toml(NAVION_TRIM)
-    d.pop("trim", None)
-    s = fm.load_scenario(d, base_dir=str(NAVION_TRIM.parent))
+    # The loader solves the file's [trim] section: the same trim as fdmkit.trim's.
+    s = fm.load_scenario(NAVION_TRIM)
+    assert s.trim is not None and s.trim.state.tobytes() == t.state.tobytes()
+    # A Scenario's [trim] is the default condition; solved again from the trimmed start the
+    # answer agrees to the solver's tolerance (not bit for bit: another starting guess).
+    again = fm.trim(s)
+    assert again.kind == t.kind and again.tas_mps == pytest.approx(t.tas_mps, rel=1e-12)
+    np.testing.assert_allclose(again.local_state, t.local_state, rtol=1e-8, atol=1e-9)
+    # Started from a trim at another speed, by hand:
+    t = fm.trim(s, tas_mps=U0_FT * FT * 1.1)
     sim = fm.Simulation(s, trim=t)
     y0 = sim.outputs(["tas_mps", "alt_msl_m", "theta_deg"])
     sim.run(5.0)
@@ -289,18 +303,17 @@ def test_a_simulation_started_from_the_trim_stays_there(fm):
     assert y1["tas_mps"] == pytest.approx(y0["tas_mps"], abs=1e-5)
     assert y1["alt_msl_m"] == pytest.approx(y0["alt_msl_m"], abs=1e-4)
     assert y1["theta_deg"] == pytest.approx(y0["theta_deg"], abs=1e-5)
-    assert y0["tas_mps"] == pytest.approx(U0_FT * FT, rel=1e-9)
+    assert y0["tas_mps"] == pytest.approx(1.1 * U0_FT * FT, rel=1e-9)
     s2 = s.with_trim(t)
     assert s2.base_controls["throttle_frac"] == t.throttle_frac
+    assert s2.trim.tas_mps == t.tas_mps
 
 
 def test_trims_on_threads_equal_serial_trims(fm):
     # The GIL is released while C++ trims: threads share one Scenario and its immutable model,
     # and each trim must come out exactly as when run alone.
     from concurrent.futures import ThreadPoolExecutor
-    d = fm.read_toml(AEROSONDE_TRIM)
-    d.pop("trim", None)
-    s = fm.load_scenario(d, base_dir=str(AEROSONDE_TRIM.parent))
+    s = fm.load_scenario(AEROSONDE_TRIM)
     speeds = [18.0 + i for i in range(12)]
     def one(v):
         t = fm.trim(s, tas_mps=v)
