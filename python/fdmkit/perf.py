@@ -6,30 +6,32 @@
     print(r["summary"]["min_thrust_speed_mps"], r["summary"]["min_thrust_n"])
     fdmkit.perf.plot(r, "out/thrust_curve.png")
 
+    aero = fdmkit.perf.load("aircraft/aerosonde.toml")      # route 1a: from the full model
+    print(fdmkit.perf.stall(aero)["model"]["from_aircraft"]["cl_max_trimmed"])
+    run = fdmkit.perf.simulate("scenarios/perf/jet_climb.toml", csv="")
+
 Each function returns the object `fdmkit perf KIND MODEL --json` prints, as a dict with the same
-unit-suffixed keys, number lists as NumPy arrays. `model` is a PerformanceModel (perf.load), a
-parameter file (aircraft/perf/*.toml, docs/performance_parameters.md) or a dict with its keys.
-Keyword options are the command's flags (--alt-m -> alt_m); None means the command's default.
-Only parameter sets are read: performance from a full aircraft model (route 1a of issue 5) is
-not built yet.
+unit-suffixed keys, number lists as NumPy arrays (both are built by the same C++ function).
+`model` is a PerformanceModel (perf.load), a parameter file (aircraft/perf/*.toml,
+docs/performance_parameters.md), an aircraft file (aircraft/*.toml: route 1a, the trimmed polar,
+CL limits and thrust of the full model) or a dict with a parameter file's keys. Keyword options
+are the command's flags (--alt-m -> alt_m); None means the command's default. Every function
+also takes the limit overrides limit_load_factor_positive, limit_load_factor_negative,
+max_speed_mps and max_dive_speed_mps (the --limit-... and --max-...-speed-mps flags).
+An aircraft model's tables are built for one temperature offset: load it with
+load(path, temperature_offset_k=...) and leave the reports' temperature_offset_k at None.
 """
 from . import native as _native
 
-__all__ = ["load", "report", "kinds", "plot", "thrust_curve", "power_curve", "stall", "ld",
+__all__ = ["load", "report", "kinds", "plot", "simulate", "thrust_curve", "power_curve", "stall", "ld",
            "range", "endurance", "glide", "turn", "pullup", "vn", "climb", "ceiling"]
 
 
-def load(source, file="<dict>"):
-    """A PerformanceModel from a parameter file or a dict (errors: fdmkit.ModelError naming the key).
-    An aircraft model file is refused with that reason: route 1a is not built yet."""
-    fm = _native()
-    if not isinstance(source, (dict, fm.PerformanceModel)):
-        d = fm.read_toml(source)
-        if "mass" in d or "aero" in d:
-            raise fm.ModelError(f"{source}: an aircraft model, not a performance parameter set; performance "
-                                "from a full aircraft model (route 1a) is not built yet: use a parameter set "
-                                "(aircraft/perf/*.toml, docs/performance_parameters.md)")
-    return fm.load_performance_model(source, file)
+def load(source, file="<dict>", temperature_offset_k=0.0):
+    """A PerformanceModel from a parameter file, an aircraft file (route 1a, its tables built for
+    temperature_offset_k) or a dict with a parameter file's keys (errors: fdmkit.ModelError
+    naming the key). model.aircraft tells what route 1a took from the aircraft model."""
+    return _native().load_performance_model(source, file, temperature_offset_k)
 
 
 def kinds():
@@ -42,85 +44,92 @@ def report(kind, model, **options):
     return _native().perf_report(kind, model, **options)
 
 
-def thrust_curve(model, alt_m=None, weight_n=None, tas_mps=None, points=200, temperature_offset_k=0.0):
+def simulate(scenario, csv=None):
+    """Runs a point-mass scenario (model = "point_mass", scenarios/perf/) and returns what
+    `fdmkit perf simulate SCENARIO --json` prints. csv: None writes the scenario's [output] csv
+    as the command does, "" writes no file, a path writes the history there."""
+    return _native().perf_simulate(str(scenario), None if csv is None else str(csv))
+
+
+def thrust_curve(model, alt_m=None, weight_n=None, tas_mps=None, points=200, temperature_offset_k=None, **limits):
     """Thrust required and available against speed; minimum-thrust and minimum-power speeds, level
     speed limits, best range and endurance speeds; at_tas when tas_mps is given."""
     return report("thrust-curve", model, alt_m=alt_m, weight_n=weight_n, tas_mps=tas_mps, points=points,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
-def power_curve(model, alt_m=None, weight_n=None, tas_mps=None, points=200, temperature_offset_k=0.0):
+def power_curve(model, alt_m=None, weight_n=None, tas_mps=None, points=200, temperature_offset_k=None, **limits):
     """As thrust_curve, drawn as power required and available."""
     return report("power-curve", model, alt_m=alt_m, weight_n=weight_n, tas_mps=tas_mps, points=points,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
-def stall(model, alt_m=None, weight_n=None, max_alt_m=None, temperature_offset_k=0.0):
+def stall(model, alt_m=None, weight_n=None, max_alt_m=None, temperature_offset_k=None, **limits):
     """Stall speeds, clean and per flap setting, and their sweep over altitude (to max_alt_m,
     default 12000 m) at the gross and zero-fuel weights."""
     return report("stall", model, alt_m=alt_m, weight_n=weight_n, max_alt_m=max_alt_m,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
-def ld(model, alt_m=None, weight_n=None, points=200, temperature_offset_k=0.0):
+def ld(model, alt_m=None, weight_n=None, points=200, temperature_offset_k=None, **limits):
     """(L/D)max with its CL and speed, best range and endurance CLs, and the drag polar."""
     return report("ld", model, alt_m=alt_m, weight_n=weight_n, points=points,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
 def range(model, alt_m=None, weight_n=None, schedule="constant-cl", cl=None, tas_mps=None, dt_s=60.0,
-          fuel_kg=0.0, temperature_offset_k=0.0):  # noqa: A001 (the command's name)
+          fuel_kg=0.0, temperature_offset_k=None, **limits):  # noqa: A001 (the command's name)
     """Breguet range in closed form and integrated with fuel burn, with the difference. alt_m
     default: the file's cruise altitude; schedule constant-cl (cl, default best range CL) or
     constant-speed (tas_mps, default best range speed); fuel_kg 0: all the fuel."""
     return report("range", model, alt_m=alt_m, weight_n=weight_n, schedule=schedule, cl=cl, tas_mps=tas_mps,
-                  dt_s=dt_s, fuel_kg=fuel_kg, temperature_offset_k=temperature_offset_k)
+                  dt_s=dt_s, fuel_kg=fuel_kg, temperature_offset_k=temperature_offset_k, **limits)
 
 
 def endurance(model, alt_m=None, weight_n=None, schedule="constant-cl", cl=None, tas_mps=None, dt_s=60.0,
-              fuel_kg=0.0, temperature_offset_k=0.0):
+              fuel_kg=0.0, temperature_offset_k=None, **limits):
     """As range, at the best endurance CL or speed."""
     return report("endurance", model, alt_m=alt_m, weight_n=weight_n, schedule=schedule, cl=cl, tas_mps=tas_mps,
-                  dt_s=dt_s, fuel_kg=fuel_kg, temperature_offset_k=temperature_offset_k)
+                  dt_s=dt_s, fuel_kg=fuel_kg, temperature_offset_k=temperature_offset_k, **limits)
 
 
-def glide(model, alt_m=None, weight_n=None, height_m=1000.0, points=200, temperature_offset_k=0.0):
+def glide(model, alt_m=None, weight_n=None, height_m=1000.0, points=200, temperature_offset_k=None, **limits):
     """Minimum glide angle, best glide speed, minimum sink and the distance from height_m above alt_m."""
     return report("glide", model, alt_m=alt_m, weight_n=weight_n, height_m=height_m, points=points,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
 def turn(model, alt_m=None, weight_n=None, bank_deg=None, load_factor=None, tas_mps=None, points=200,
-         temperature_offset_k=0.0):
+         temperature_offset_k=None, **limits):
     """Level turn at a bank angle or load factor (default n = 2): radius and rate against speed,
     limits by stall, structure and thrust, the corner speed."""
     return report("turn", model, alt_m=alt_m, weight_n=weight_n, bank_deg=bank_deg, load_factor=load_factor,
-                  tas_mps=tas_mps, points=points, temperature_offset_k=temperature_offset_k)
+                  tas_mps=tas_mps, points=points, temperature_offset_k=temperature_offset_k, **limits)
 
 
 def pullup(model, alt_m=None, weight_n=None, load_factor=None, push_load_factor=None, points=200,
-           temperature_offset_k=0.0):
+           temperature_offset_k=None, **limits):
     """Pull-up, push-over and pull-down radius and rate (defaults: the limit load factors)."""
     return report("pullup", model, alt_m=alt_m, weight_n=weight_n, load_factor=load_factor,
-                  push_load_factor=push_load_factor, points=points, temperature_offset_k=temperature_offset_k)
+                  push_load_factor=push_load_factor, points=points, temperature_offset_k=temperature_offset_k, **limits)
 
 
-def vn(model, alt_m=None, weight_n=None, points=200, temperature_offset_k=0.0):
+def vn(model, alt_m=None, weight_n=None, points=200, temperature_offset_k=None, **limits):
     """V-n diagram: stall lines, limit load factors, corner and dive speeds, gust lines."""
     return report("vn", model, alt_m=alt_m, weight_n=weight_n, points=points,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
-def climb(model, alt_m=None, weight_n=None, points=200, temperature_offset_k=0.0):
+def climb(model, alt_m=None, weight_n=None, points=200, temperature_offset_k=None, **limits):
     """Rate of climb and climb angle against speed; best-climb and best-angle speeds."""
     return report("climb", model, alt_m=alt_m, weight_n=weight_n, points=points,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
-def ceiling(model, weight_n=None, max_alt_m=None, temperature_offset_k=0.0):
+def ceiling(model, weight_n=None, max_alt_m=None, temperature_offset_k=None, **limits):
     """Absolute and service ceilings (searched to max_alt_m, default 30000 m), time to climb."""
     return report("ceiling", model, weight_n=weight_n, max_alt_m=max_alt_m,
-                  temperature_offset_k=temperature_offset_k)
+                  temperature_offset_k=temperature_offset_k, **limits)
 
 
 def _plain(v):

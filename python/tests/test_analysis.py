@@ -24,6 +24,8 @@ NAVION = ROOT / "aircraft" / "navion.toml"
 NAVION_TRIM = ROOT / "scenarios" / "navion_trim.toml"
 AEROSONDE_TRIM = ROOT / "scenarios" / "aerosonde_trim.toml"
 JET = ROOT / "aircraft" / "perf" / "jet_transport.toml"
+AEROSONDE = ROOT / "aircraft" / "aerosonde.toml"
+JET_CLIMB = ROOT / "scenarios" / "perf" / "jet_climb.toml"
 
 FT = 0.3048
 LBF = 4.4482216152605
@@ -438,8 +440,85 @@ def test_perf_errors_name_the_option(fm):
         fm.perf.report("loop", JET)
     with pytest.raises(fm.ModelError, match="weight_n"):
         fm.perf.vn(JET, weight_n=-1.0)
-    with pytest.raises(fm.ModelError, match="not a performance parameter set"):
-        fm.perf.load(NAVION)
+    with pytest.raises(fm.ModelError, match="performance parameter set .* or an aircraft file"):
+        fm.perf.load(NAVION_TRIM)
     sailplane = ROOT / "aircraft" / "perf" / "sailplane.toml"
     with pytest.raises(fm.ModelError, match="engine"):
         fm.perf.range(sailplane)
+
+
+def _plain(v):
+    """A report with NumPy arrays as lists, comparable with the command's JSON."""
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_plain(x) for x in v]
+    return v
+
+
+def test_perf_from_an_aircraft_file_is_the_command(fm, cli):
+    # Route 1a: the same object, key for key and number for number, as `fdmkit perf stall --json`.
+    r = fm.perf.stall(str(AEROSONDE), alt_m=1000.0)
+    j = json.loads(run_cli(cli, "perf", "stall", AEROSONDE, "--alt-m", "1000", "--json").stdout)
+    assert _plain(r) == j
+    m = fm.perf.load(AEROSONDE)
+    assert m.aircraft["route"] == "aircraft model (1a)"
+    assert _plain(fm.perf.stall(m, alt_m=1000.0)["configurations"]) == j["configurations"]
+
+
+def test_aircraft_file_stall_speed_closed_form(fm):
+    with open(AEROSONDE, "rb") as f:
+        ac = tomllib.load(f)
+    r = fm.perf.stall(AEROSONDE, alt_m=1000.0)
+    a = r["model"]["from_aircraft"]
+    w, s, cl_max = a["mass_kg"] * G0, a["wing_area_m2"], a["cl_max_trimmed"]
+    assert (a["mass_kg"], s) == (ac["mass"]["mass_kg"], ac["reference"]["wing_area_m2"])
+    # The trimmed CLmax from the file's derivatives: the elevator reaches its limit first, and
+    # Cm = 0 there gives alpha; CL with the file's flat-plate stall blend (aerosonde.md).
+    d, st = ac["aero"]["derivatives"], ac["aero"]["stall"]
+    de = math.radians(ac["controls"]["elevator_limits_deg"][0])
+    alpha = -(d["Cm0"] + d["Cm_elevator_per_rad"] * de) / d["Cm_alpha_per_rad"]
+    big_m, a0 = st["blend_rate_per_rad"], st["alpha0_rad"]
+    e1, e2 = math.exp(-big_m * (alpha - a0)), math.exp(big_m * (alpha + a0))
+    sigma = (1 + e1 + e2) / ((1 + e1) * (1 + e2))
+    plate = 2 * math.copysign(1.0, alpha) * math.sin(alpha) ** 2 * math.cos(alpha)
+    cl_expected = (1 - sigma) * (d["CL0"] + d["CL_alpha_per_rad"] * alpha) + sigma * plate \
+        + d["CL_elevator_per_rad"] * de
+    assert a["cl_max_limited_by"] == "elevator_limit"
+    assert cl_max == pytest.approx(cl_expected, rel=1e-6)
+    clean = r["configurations"][0]
+    assert clean["configuration"] == "clean"
+    rho = us1976_density(1000.0)
+    assert clean["tas_mps"] == pytest.approx(math.sqrt(2 * w / (rho * s * cl_max)), rel=1e-6)
+    assert clean["eas_mps"] == pytest.approx(math.sqrt(2 * w / (1.225 * s * cl_max)), rel=1e-4)
+
+
+def test_aircraft_file_range_is_not_available_and_limits_override(fm):
+    r = fm.perf.range(AEROSONDE)
+    assert r["available"] is False and "battery" in r["reason"]
+    vn = fm.perf.vn(AEROSONDE, limit_load_factor_positive=3.0, points=40)
+    assert vn["limits"]["positive"] == 3.0
+    a = vn["model"]["from_aircraft"]
+    # Corner speed: the 1-g stall speed times sqrt(n) (sea level, the stall line meets n = 3).
+    w, s = a["mass_kg"] * G0, a["wing_area_m2"]
+    assert vn["speeds"]["corner_speed_mps"] == pytest.approx(
+        math.sqrt(2 * 3.0 * w / (us1976_density(0.0) * s * a["cl_max_trimmed"])), rel=1e-6)
+    with pytest.raises(fm.ModelError, match="temperature_offset_k"):
+        fm.perf.stall(fm.perf.load(AEROSONDE), temperature_offset_k=10.0)
+
+
+def test_perf_simulate_is_the_command(fm, cli, tmp_path):
+    csv = tmp_path / "climb.csv"
+    r = fm.perf.simulate(JET_CLIMB, csv=csv)
+    j = json.loads(run_cli(cli, "perf", "simulate", JET_CLIMB, "--csv", csv, "--json").stdout)
+    assert _plain(r) == j
+    # Energy: with thrust T and drag D along the path, d(h + V^2 / 2g)/dt = (T - D) V / W.
+    # Over the whole run, from the recorded history (trapezoid), within the integration error.
+    h = r["history"]
+    t, v, alt, m = h["time_s"], h["tas_mps"], h["alt_m"], h["mass_kg"]
+    power = (h["thrust_n"] - h["drag_n"]) * v / (m * G0)
+    gain = np.trapezoid(power, t) if hasattr(np, "trapezoid") else np.trapz(power, t)
+    energy = lambda i: alt[i] + v[i] ** 2 / (2 * G0)  # noqa: E731
+    assert energy(-1) - energy(0) == pytest.approx(gain, rel=2e-3)

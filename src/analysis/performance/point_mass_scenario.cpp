@@ -7,7 +7,7 @@
 
 #include <fmt/core.h>
 
-#include "fdmkit/analysis/performance/parameter_file.hpp"
+#include "fdmkit/analysis/performance/report.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
@@ -75,15 +75,9 @@ PointMassScenario load_point_mass_scenario(const std::string& path) {
     s.temperature_offset_k = env->quantity("temperature_offset", Dim::TemperatureDelta).value_or(0.0);
     env->reject_unknown();
   }
-  const Atmosphere atm(s.temperature_offset_k);
-  const toml::table mt = parse_toml_file(s.model_file);
-  if (performance_file_kind(mt, s.model_file) == PerformanceFileKind::aircraft) {
-    AircraftPerformance ap = load_aircraft_performance(s.model_file, atm);
-    s.model = std::move(ap.model);
-    s.aircraft = std::move(ap.info);
-  } else {
-    s.model = load_performance_model(s.model_file);
-  }
+  PerformanceSource src = load_performance_source(s.model_file, s.temperature_offset_k);
+  s.model = std::move(src.model);
+  s.aircraft = std::move(src.aircraft);
 
   auto ini = root.section("initial");
   if (!ini) root.fail("initial", "missing: give [initial] tas_mps, gamma_deg and alt_m");

@@ -1,11 +1,16 @@
 #include "fdmkit/analysis/performance/report.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
 
 #include "fdmkit/analysis/performance/performance.hpp"
+#include "fdmkit/analysis/performance/parameter_file.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
 
 namespace fdmkit::performance {
@@ -19,6 +24,7 @@ struct Context {
   const ReportOptions& opt;
   Atmosphere atm;
   double weight_n;
+  const AircraftPerformanceInfo* aircraft;  // route (1a) only
 };
 
 bool given(double v) { return !std::isnan(v); }
@@ -34,10 +40,12 @@ const char* engine_name(EngineKind k) {
 }
 
 json header(const std::string& kind, const Context& c) {
-  return {{"command", "perf " + kind},
-          {"model", {{"name", c.model.name}, {"file", c.opt.file}, {"engine", engine_name(c.model.propulsion.kind)}}},
-          {"weight_n", c.weight_n},
-          {"temperature_offset_k", c.opt.temperature_offset_k}};
+  json j = {{"command", "perf " + kind},
+            {"model", {{"name", c.model.name}, {"file", c.opt.file}, {"engine", engine_name(c.model.propulsion.kind)}}},
+            {"weight_n", c.weight_n},
+            {"temperature_offset_k", c.opt.temperature_offset_k}};
+  if (c.aircraft) j["model"]["from_aircraft"] = aircraft_json(*c.aircraft);
+  return j;
 }
 
 template <class T, class F>
@@ -168,6 +176,17 @@ json ld(const std::string& kind, const Context& c) {
 json cruise_report(const std::string& kind, const Context& c) {
   const bool range = kind == "range";
   const double h = altitude(c, c.model.cruise_altitude_m);
+  if (c.aircraft && !c.model.has_fuel_consumption()) {
+    // Route (1a) without a fuel flow: say so instead of inventing one.
+    json j = header(kind, c);
+    j["alt_m"] = h;
+    j["available"] = false;
+    j["reason"] = c.aircraft->engine_description + ": the model gives no fuel flow, so " + kind +
+                  " is not available. An electric aircraft needs a battery model (fdmkit has none); for a "
+                  "fuel-burning engine give tsfc_kg_per_n_s (jet) or psfc_kg_per_w_s with propeller_efficiency, "
+                  "and fuel_mass_kg, in the aircraft file's [performance] section";
+    return j;
+  }
   const CruiseSpeeds cs = best_cruise_speeds(c.model, c.atm, h, c.weight_n);
   CruiseOptions o;
   o.alt_m = h;
@@ -183,6 +202,9 @@ json cruise_report(const std::string& kind, const Context& c) {
   const auto& hist = r.history;
   json j = header(kind, c);
   j["alt_m"] = h;
+  j["available"] = true;
+  if (c.aircraft)
+    j["closed_form_basis"] = "least-squares parabola CD0 + k CL^2 fitted to the trimmed polar (see model.from_aircraft)";
   j["schedule"] = to_string(r.schedule);
   j["dt_s"] = o.dt_s;
   j["result"] = {{"start_weight_n", r.start_weight_n}, {"end_weight_n", r.end_weight_n},
@@ -427,18 +449,142 @@ const std::vector<std::string>& report_kinds() {
   return k;
 }
 
+PerformanceSource performance_source(PerformanceModel model) {
+  PerformanceSource s;
+  s.model = std::move(model);
+  return s;
+}
+
+PerformanceSource load_performance_source(const std::string& path, double temperature_offset_k) {
+  PerformanceSource s;
+  s.temperature_offset_k = temperature_offset_k;
+  const toml::table t = parse_toml_file(path);
+  if (performance_file_kind(t, path) == PerformanceFileKind::aircraft) {
+    AircraftPerformance ap = load_aircraft_performance(path, Atmosphere(temperature_offset_k));
+    s.model = std::move(ap.model);
+    s.aircraft = std::move(ap.info);
+  } else {
+    s.model = load_performance_model(path);
+  }
+  return s;
+}
+
 nlohmann::json report(const std::string& kind, const PerformanceModel& model, const ReportOptions& opt) {
+  // A parameter set's model has no hooks tied to an atmosphere: any temperature offset will do.
+  PerformanceSource s;
+  s.model = model;
+  s.temperature_offset_k = opt.temperature_offset_k;
+  return report(kind, s, opt);
+}
+
+nlohmann::json report(const std::string& kind, const PerformanceSource& source, const ReportOptions& opt) {
   const auto it = builders().find(kind);
   if (it == builders().end()) {
     std::string known;
     for (const auto& k : report_kinds()) known += (known.empty() ? "" : ", ") + k;
     throw ModelError("", 0, "kind", "unknown performance analysis '" + kind + "'; expected one of " + known);
   }
+  if (source.aircraft && opt.temperature_offset_k != source.temperature_offset_k)
+    throw ModelError(source.model.source_file, 0, "temperature_offset_k",
+                     fmt::format("the aircraft model's performance tables were built for a temperature offset of "
+                                 "{:g} K; load it again with temperature_offset_k = {:g} for this report",
+                                 source.temperature_offset_k, opt.temperature_offset_k));
+  // Overrides of the limits: on a copy, checked as the file's own values are.
+  std::optional<PerformanceModel> changed;
+  if (given(opt.limit_load_factor_positive) || given(opt.limit_load_factor_negative) || given(opt.max_speed_mps) ||
+      given(opt.max_dive_speed_mps)) {
+    PerformanceModel& m = changed.emplace(source.model);
+    if (given(opt.limit_load_factor_positive)) m.limit_load_factor_positive = opt.limit_load_factor_positive;
+    if (given(opt.limit_load_factor_negative)) m.limit_load_factor_negative = opt.limit_load_factor_negative;
+    if (given(opt.max_speed_mps)) {
+      // V_D follows a new V_C unless given too (it may have defaulted to 1.25 V_C).
+      if (!given(opt.max_dive_speed_mps) && m.max_dive_speed_mps < opt.max_speed_mps)
+        m.max_dive_speed_mps = 1.25 * opt.max_speed_mps;
+      m.max_speed_mps = opt.max_speed_mps;
+    }
+    if (given(opt.max_dive_speed_mps)) m.max_dive_speed_mps = opt.max_dive_speed_mps;
+    validate(m);
+  }
+  const PerformanceModel& model = changed ? *changed : source.model;
   const double w = std::isnan(opt.weight_n) ? model.weight_n : opt.weight_n;
   if (!(w > 0)) throw ModelError("", 0, "weight_n", "expected a weight > 0 N");
   if (opt.points < 2 || opt.points > 100000) throw ModelError("", 0, "points", "expected 2 to 100000");
-  const Context c{model, opt, Atmosphere(opt.temperature_offset_k), w};
+  const Context c{model, opt, Atmosphere(opt.temperature_offset_k), w,
+                  source.aircraft ? &*source.aircraft : nullptr};
   return it->second(kind, c);
+}
+
+nlohmann::json aircraft_json(const AircraftPerformanceInfo& a) {
+  return {{"route", "aircraft model (1a)"},
+          {"mass_kg", a.mass_kg}, {"wing_area_m2", a.wing_area_m2}, {"span_m", a.span_m},
+          {"cl_max_trimmed", a.cl_max_model}, {"cl_max_alpha_deg", to_deg(a.cl_max_alpha_rad)},
+          {"cl_max_limited_by", to_string(a.cl_max_limited_by)}, {"cl_max_overridden", a.cl_max_overridden},
+          {"cl_min_trimmed", a.cl_min_model}, {"cl_min_alpha_deg", to_deg(a.cl_min_alpha_rad)},
+          {"cl_min_limited_by", to_string(a.cl_min_limited_by)}, {"cl_min_overridden", a.cl_min_overridden},
+          {"parabolic_fit", {{"cd0", a.cd0_fit}, {"k", a.k_fit}, {"rms", a.fit_rms}}},
+          {"polar_depends_on_mach_alt", a.polar_depends_on_mach_alt}, {"polar_nodes", a.polar_nodes},
+          {"polar_mach", a.polar_mach}, {"polar_alt_m", a.polar_alt_m},
+          {"engine", a.engine_description}, {"fuel_flow_available", a.fuel_flow_available},
+          {"notes", a.notes}};
+}
+
+std::string aircraft_preamble(const AircraftPerformanceInfo& a) {
+  std::string s = fmt::format("From the aircraft model {}: trimmed CLmax {:.4g} at alpha {:.3g} deg ({}), CLmin {:.4g} ({}); {}\n",
+                              a.aircraft_file, a.cl_max_model, to_deg(a.cl_max_alpha_rad), to_string(a.cl_max_limited_by),
+                              a.cl_min_model, to_string(a.cl_min_limited_by), a.engine_description);
+  for (const auto& n : a.notes) s += "  note: " + n + "\n";
+  return s;
+}
+
+nlohmann::json simulation_report(const PointMassScenario& s, const PointMassScenarioRun& r, const std::string& csv) {
+  const auto& rec = r.records;
+  if (rec.empty()) throw RunError("perf simulate: the run recorded no state");
+  const auto& last = rec.back();
+  auto range_of = [&](auto f) {
+    double lo = f(rec.front()), hi = lo;
+    for (const auto& x : rec) {
+      lo = std::min(lo, f(x));
+      hi = std::max(hi, f(x));
+    }
+    return std::pair{lo, hi};
+  };
+  const auto [v_lo, v_hi] = range_of([](const auto& x) { return x.tas_mps; });
+  const auto [h_lo, h_hi] = range_of([](const auto& x) { return x.alt_m; });
+  const auto [roc_lo, roc_hi] = range_of([](const auto& x) { return x.rate_of_climb_mps; });
+  // History for tables and plots: at most about 2000 rows (first and last kept).
+  const size_t stride = rec.size() > 2000 ? (rec.size() + 1998) / 1999 : 1;
+  std::vector<PointMassRecord> h;
+  for (size_t i = 0; i < rec.size(); i += stride) h.push_back(rec[i]);
+  if (h.back().time_s != last.time_s) h.push_back(last);
+  json j = {{"command", "perf simulate"},
+            {"scenario", {{"file", s.file}, {"name", s.name}, {"duration_s", s.duration_s}, {"dt_s", s.dt_s}}},
+            {"model", {{"name", s.model.name}, {"file", s.model_file}, {"engine", engine_name(s.model.propulsion.kind)}}},
+            {"weight_n", s.initial.mass * units::kStandardGravity},
+            {"temperature_offset_k", s.temperature_offset_k},
+            {"csv", csv}};
+  if (s.aircraft) j["model"]["from_aircraft"] = aircraft_json(*s.aircraft);
+  auto state = [](const PointMassRecord& x) {
+    return json{{"time_s", x.time_s}, {"tas_mps", x.tas_mps}, {"gamma_deg", to_deg(x.gamma_rad)}, {"x_m", x.x_m},
+                {"alt_m", x.alt_m}, {"mass_kg", x.mass_kg}, {"thrust_n", x.thrust_n}, {"cl", x.cl}, {"cd", x.cd},
+                {"rate_of_climb_mps", x.rate_of_climb_mps}, {"load_factor", x.load_factor}, {"mach", x.mach}};
+  };
+  j["summary"] = {{"initial", state(rec.front())}, {"final", state(last)},
+                  {"min_tas_mps", v_lo}, {"max_tas_mps", v_hi}, {"min_alt_m", h_lo}, {"max_alt_m", h_hi},
+                  {"min_rate_of_climb_mps", roc_lo}, {"max_rate_of_climb_mps", roc_hi},
+                  {"distance_m", last.x_m - rec.front().x_m}, {"fuel_burnt_kg", rec.front().mass_kg - last.mass_kg},
+                  {"reached_stop_altitude", r.reached_stop_altitude}, {"ended_early", r.ended_early},
+                  {"stalled", r.stalled}, {"records", rec.size()}};
+  j["history"] = {{"time_s", column(h, [](auto& x) { return x.time_s; })},
+                  {"tas_mps", column(h, [](auto& x) { return x.tas_mps; })},
+                  {"gamma_deg", column(h, [](auto& x) { return to_deg(x.gamma_rad); })},
+                  {"x_m", column(h, [](auto& x) { return x.x_m; })},
+                  {"alt_m", column(h, [](auto& x) { return x.alt_m; })},
+                  {"mass_kg", column(h, [](auto& x) { return x.mass_kg; })},
+                  {"thrust_n", column(h, [](auto& x) { return x.thrust_n; })},
+                  {"drag_n", column(h, [](auto& x) { return x.drag_n; })},
+                  {"cl", column(h, [](auto& x) { return x.cl; })},
+                  {"rate_of_climb_mps", column(h, [](auto& x) { return x.rate_of_climb_mps; })}};
+  return j;
 }
 
 }  // namespace fdmkit::performance

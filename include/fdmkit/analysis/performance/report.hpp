@@ -2,14 +2,18 @@
 // The results of `fdmkit perf KIND ... --json`, built once for the command and for Python's
 // fdmkit.perf: one JSON object per kind with unit-suffixed keys (the keys perf_plots.py reads).
 // Kinds: thrust-curve, power-curve, stall, ld, range, endurance, glide, turn, pullup, vn, climb,
-// ceiling.
+// ceiling. The model comes from a parameter set (route 1b) or a full aircraft model (route 1a);
+// load_performance_source reads either, and the report says which in model.from_aircraft.
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/analysis/performance/aircraft_performance.hpp"
 #include "fdmkit/analysis/performance/performance_model.hpp"
+#include "fdmkit/analysis/performance/point_mass_scenario.hpp"
 
 namespace fdmkit::performance {
 
@@ -33,12 +37,42 @@ struct ReportOptions {
   double bank_deg = kUnset;         // turn: bank angle (default 60 deg, n = 2)
   double load_factor = kUnset;      // turn (> 1); pullup (default: the positive limit)
   double push_load_factor = kUnset; // pullup: push-over load factor (default: the negative limit)
+  // Overrides of the file's limits (both routes). A new V_C also raises V_D to 1.25 V_C when
+  // V_D is not given and would fall below it.
+  double limit_load_factor_positive = kUnset;
+  double limit_load_factor_negative = kUnset;
+  double max_speed_mps = kUnset;       // V_C, TAS
+  double max_dive_speed_mps = kUnset;  // V_D, TAS
 };
+
+// A performance model with what route (1a) took from the aircraft model. An aircraft model's
+// hooks are built in one atmosphere, so its temperature offset is fixed at load time and a
+// report asking for another one is refused.
+struct PerformanceSource {
+  PerformanceModel model;
+  std::optional<AircraftPerformanceInfo> aircraft;  // route (1a) only
+  double temperature_offset_k = 0;                  // the atmosphere the aircraft hooks use
+};
+
+// Reads a parameter set or an aircraft file (performance_file_kind tells which).
+PerformanceSource load_performance_source(const std::string& path, double temperature_offset_k = 0);
+PerformanceSource performance_source(PerformanceModel model);  // a parameter set already read
 
 const std::vector<std::string>& report_kinds();
 
 // Throws fdmkit::ModelError for an unknown kind or a bad option (naming the option), and what the
 // analyses throw (a model without an engine for range, endurance and ceiling ...).
+nlohmann::json report(const std::string& kind, const PerformanceSource& source, const ReportOptions& opt);
 nlohmann::json report(const std::string& kind, const PerformanceModel& model, const ReportOptions& opt);
+
+// What route (1a) took from the aircraft model (the report's model.from_aircraft) and the same
+// as text: the lines `fdmkit perf` prints before its tables.
+nlohmann::json aircraft_json(const AircraftPerformanceInfo& info);
+std::string aircraft_preamble(const AircraftPerformanceInfo& info);
+
+// `fdmkit perf simulate --json`: a point-mass scenario's summary and history (at most about 2000
+// rows). `csv` is the file the history was written to ("" if none), recorded under "csv".
+nlohmann::json simulation_report(const PointMassScenario& scenario, const PointMassScenarioRun& run,
+                                 const std::string& csv);
 
 }  // namespace fdmkit::performance
