@@ -1,7 +1,8 @@
 #pragma once
 // Shared by `fdmkit trim`, `linearize`, `modes` and `stability`: the operating point of a
 // scenario (its [trim] section, or straight and level at its initial airspeed), and the JSON and
-// text forms of trims, linear models and modes.
+// text forms of trims, linear models and modes (the JSON writers are in the library,
+// analysis_json.hpp and trim_json.hpp, shared with the Python bindings).
 #include <fmt/format.h>
 
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/analysis/analysis_json.hpp"
 #include "fdmkit/analysis/linearize.hpp"
 #include "fdmkit/analysis/modes.hpp"
 #include "fdmkit/analysis/trim.hpp"
@@ -47,59 +49,9 @@ inline std::string source_note(const OperatingPoint& op) {
 
 inline json trim_json(const TrimResult& t) { return trim_to_json(t); }
 
-inline json matrix_json(const Eigen::MatrixXd& M) {
-  json rows = json::array();
-  for (int i = 0; i < M.rows(); ++i) {
-    json row = json::array();
-    for (int k = 0; k < M.cols(); ++k) row.push_back(M(i, k));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-inline json vector_json(const Eigen::VectorXd& v) {
-  json a = json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-
-inline json complex_json(const std::vector<std::complex<double>>& v) {
-  json a = json::array();
-  for (const auto& c : v) a.push_back({c.real(), c.imag()});
-  return a;
-}
-
-inline json linear_json(const LinearModel& m) {
-  return {{"states", m.state_names}, {"inputs", m.input_names}, {"outputs", m.output_names},
-          {"A", matrix_json(m.A)}, {"B", matrix_json(m.B)}, {"C", matrix_json(m.C)}, {"D", matrix_json(m.D)},
-          {"x0", vector_json(m.x0)}, {"u0", vector_json(m.u0)}, {"y0", vector_json(m.y0)},
-          {"xdot0", vector_json(m.xdot0)},
-          {"attitude", m.attitude == AttitudeForm::Euler ? "euler" : "quaternion"}};
-}
-
-inline json tf_json(const TransferFunction& tf) {
-  return {{"input", tf.input}, {"output", tf.output}, {"numerator", tf.numerator},
-          {"denominator", tf.denominator}, {"zeros", complex_json(tf.zeros)}, {"poles", complex_json(tf.poles)},
-          {"gain", tf.gain}};
-}
-
-inline json modes_json(const std::vector<Mode>& ms) {
-  json a = json::array();
-  for (const Mode& m : ms) {
-    json j = {{"kind", m.kind}, {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
-              {"oscillatory", m.oscillatory}, {"natural_frequency_radps", m.natural_frequency_radps},
-              {"damping_ratio", m.damping_ratio}};
-    j["period_s"] = m.period_s ? json(*m.period_s) : json(nullptr);
-    j["time_to_half_s"] = m.time_to_half_s ? json(*m.time_to_half_s) : json(nullptr);
-    j["time_to_double_s"] = m.time_to_double_s ? json(*m.time_to_double_s) : json(nullptr);
-    j["time_constant_s"] = m.time_constant_s ? json(*m.time_constant_s) : json(nullptr);
-    json d = json::array();
-    for (const auto& c : m.dominant_states) d.push_back({{"state", c.state}, {"participation", c.participation}, {"phase_deg", c.phase_deg}});
-    j["dominant_states"] = d;
-    a.push_back(j);
-  }
-  return a;
-}
+inline json linear_json(const LinearModel& m) { return linear_model_to_json(m); }
+inline json tf_json(const TransferFunction& tf) { return transfer_function_to_json(tf); }
+inline json modes_json(const std::vector<Mode>& ms) { return modes_to_json(ms); }
 
 inline void print_modes_table(const std::vector<Mode>& ms) {
   fmt::print("{:<16} {:>22} {:>10} {:>8} {:>9} {:>9} {:>9}  {}\n", "mode", "eigenvalue (1/s)", "wn_radps", "zeta",

@@ -10,9 +10,6 @@ file(GLOB FDMKIT_PY_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 # NO_EXTRAS: no link-time optimisation (slow on two cores, and the core library is not LTO).
 pybind11_add_module(_fdmkit NO_EXTRAS ${FDMKIT_PY_BINDINGS})
 target_link_libraries(_fdmkit PRIVATE fdmkit_core tomlplusplus::tomlplusplus)
-# cli/analysis_cli.hpp (header only) builds the JSON of trims, linear models and modes for the
-# command and for the Python results' to_dict(), so both give the same keys and numbers.
-target_include_directories(_fdmkit PRIVATE ${CMAKE_SOURCE_DIR}/cli)
 set_target_properties(_fdmkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FDMKIT_PY_PACKAGE_DIR})
 
 # The pure-Python files are copied on every build (copy_if_different keeps it cheap).

@@ -1,16 +1,17 @@
 // fdmkit.trim, linearize, modes and stability: the analyses of `fdmkit trim|linearize|modes|
-// stability` with the same requests, results and JSON keys (cli/analysis_cli.hpp builds the JSON
-// for both). The GIL is released while C++ trims and linearises.
+// stability` with the same requests, results and JSON keys (the library's trim_json.hpp and
+// analysis_json.hpp write the JSON for both). The GIL is released while C++ trims and linearises.
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <optional>
 
+#include <fmt/core.h>
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 
-#include "analysis_cli.hpp"  // cli/: linear_json, tf_json, modes_json
 #include "bindings.hpp"
+#include "fdmkit/analysis/analysis_json.hpp"
 #include "fdmkit/analysis/linearize.hpp"
 #include "fdmkit/analysis/local_state.hpp"
 #include "fdmkit/analysis/modes.hpp"
@@ -546,7 +547,7 @@ void bind_analysis(py::module_& m) {
       .def("state_index", &LinearModel::state_index, py::arg("name"), "-1 when absent.")
       .def("input_index", &LinearModel::input_index, py::arg("name"))
       .def("output_index", &LinearModel::output_index, py::arg("name"))
-      .def("to_dict", [](const LinearModel& l) { return json_to_py(cli::linear_json(l)); },
+      .def("to_dict", [](const LinearModel& l) { return json_to_py(linear_model_to_json(l)); },
            "The `model` object of `fdmkit linearize --json`.")
       .def("__repr__", [](const LinearModel& l) {
         return fmt::format("<fdmkit.LinearModel {} states, {} inputs, {} outputs>", l.state_names.size(),
@@ -587,7 +588,7 @@ void bind_analysis(py::module_& m) {
       .def("__call__", [](const TransferFunction& t, std::complex<double> s) {
              return poly_eval(t.numerator, s) / poly_eval(t.denominator, s);
            }, py::arg("s"), "G(s) at a complex frequency s (1/s).")
-      .def("to_dict", [](const TransferFunction& t) { return json_to_py(cli::tf_json(t)); },
+      .def("to_dict", [](const TransferFunction& t) { return json_to_py(transfer_function_to_json(t)); },
            "An entry of `transfer_functions` of `fdmkit linearize --json`.")
       .def("__repr__", [](const TransferFunction& t) { return "<fdmkit.TransferFunction " + t.output + " / " + t.input + ">"; });
 
@@ -615,7 +616,7 @@ void bind_analysis(py::module_& m) {
         }
         return l;
       }, "[{state, participation, phase_deg}], largest participation first.")
-      .def("to_dict", [](const Mode& x) { return json_to_py(cli::modes_json({x})[0]); },
+      .def("to_dict", [](const Mode& x) { return json_to_py(mode_to_json(x)); },
            "An entry of `modes` of `fdmkit modes --json`.")
       .def("__repr__", [](const Mode& x) {
         return fmt::format("<fdmkit.Mode {}: {:.5f}{:+.5f}i, wn {:.4f} rad/s, zeta {:.4f}>", x.kind, x.eigenvalue.real(),
