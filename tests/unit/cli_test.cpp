@@ -12,31 +12,15 @@
 #include <nlohmann/json.hpp>
 
 #include "support/bundled_files.hpp"
+#include "support/cli_runner.hpp"
 
 namespace fdmkit {
 namespace {
 
-struct Result {
-  int status = -1;   // exit code
-  std::string out;   // stdout
-  std::string err;   // stderr
-};
-
+using Result = testing::CliResult;
 // Runs `fdmkit ARGS` from the repository root, capturing stdout and stderr separately.
 Result run_cli(const std::string& args) {
-  testing::TempDir dir("cli");
-  const std::string err_file = dir.file("stderr.txt");
-  const std::string cmd = "cd '" + testing::source_dir() + "' && '" + std::string(FDMKIT_CLI_PATH) + "' " + args +
-                          " 2>'" + err_file + "'";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.err = testing::read_text(err_file);
-  return r;
+  return testing::run_fdmkit(args, testing::Stderr::Separate, testing::source_dir());
 }
 
 // Exactly one JSON object on stdout, nothing after it.

@@ -13,27 +13,14 @@
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/run.hpp"
 #include "support/aerosonde_flight.hpp"
+#include "support/cli_runner.hpp"
 
 namespace fdmkit {
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-Result deadreckon(const testing::TempDir& dir, const std::string& args) {
-  const std::string err_file = dir.file("stderr.txt");
-  const std::string cmd = "'" + std::string(FDMKIT_CLI_PATH) + "' deadreckon " + args + " 2>'" + err_file + "'";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.err = testing::read_text(err_file);
-  return r;
+using Result = testing::CliResult;
+Result deadreckon(const testing::TempDir&, const std::string& args) {
+  return testing::run_fdmkit("deadreckon " + args, testing::Stderr::Separate);
 }
 
 class DeadreckonCli : public ::testing::Test {

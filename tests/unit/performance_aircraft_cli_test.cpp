@@ -14,6 +14,8 @@
 #include "analysis_test_support.hpp"
 #include "fdmkit/env/atmosphere.hpp"
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
 namespace as = fdmkit::testing::aerosonde;
@@ -21,28 +23,7 @@ const std::string kCli = FDMKIT_CLI_PATH;
 const std::string kSrc = FDMKIT_SOURCE_DIR;
 constexpr double g0 = 9.80665;
 
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = "'" + kCli + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  r.status = pclose(p);
-  return r;
-}
-
-nlohmann::json run_json(const std::string& args) {
-  const Result r = run(args + " --json");
-  EXPECT_EQ(r.status, 0) << args << "\n" << r.out;
-  return nlohmann::json::parse(r.out);
-}
+nlohmann::json run_json(const std::string& args) { return fdmkit::testing::run_fdmkit_json(args); }
 
 bool is_png(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -12,33 +12,16 @@
 
 #include "fdmkit/env/atmosphere.hpp"
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
 const std::string kCli = FDMKIT_CLI_PATH;
 const std::string kDir = std::string(FDMKIT_SOURCE_DIR) + "/aircraft/perf/";
 
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = "'" + kCli + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  r.status = pclose(p);
-  return r;
-}
-
-nlohmann::json run_json(const std::string& args) {
-  const Result r = run(args + " --json");
-  EXPECT_EQ(r.status, 0) << args << "\n" << r.out;
-  return nlohmann::json::parse(r.out);  // exactly one JSON object, nothing else
-}
+using Result = fdmkit::testing::CliResult;
+Result run(const std::string& args) { return fdmkit::testing::run_fdmkit(args); }
+nlohmann::json run_json(const std::string& args) { return fdmkit::testing::run_fdmkit_json(args); }
 
 class PerformanceCli : public ::testing::Test {
  protected:
