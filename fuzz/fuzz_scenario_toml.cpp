@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/sim/simulation.hpp"
@@ -26,6 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch (const ModelError&) {
     return 0;  // the message may name the scenario or the aircraft file it loads
+  } catch (const TrimError&) {
+    return 0;  // a [trim] that cannot be met: a reported failure, not a crash
   }
   // A few steps (the adaptive integrator may take up to a million substeps per step at absurd
   // tolerances, so it steps once).
