@@ -43,7 +43,8 @@ for target in "$build"/fuzz_*; do
   echo "== $name: ${seconds} s, $(ls "$seeds" | wc -l) seeds, $(ls "$corpus" | wc -l) corpus inputs"
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: a runaway allocation is a bug.
   # shellcheck disable=SC2046
-  "$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  # -seed: the same mutation sequence on every machine (FUZZ_SEED=0 for a fresh one each run).
+  "$target" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$name-" $(dict_for "$name") "$corpus" "$seeds" >"$log" 2>&1
   status=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
