@@ -9,7 +9,7 @@ class BatchResult:
     """The arrays of fdmkit.simulate_batch.
 
     data: (N, T, C) channel values, NaN after a run stopped; time_s: (T,); channels: C names;
-    final_states: (N, STATE_SIZE); status: (N,) StepStatus codes (0 ok, 1 non-finite, 2 below the stop
+    final_states: (N, Aircraft.state_size); status: (N,) StepStatus codes (0 ok, 1 non-finite, 2 below the stop
     altitude); steps: (N,) steps taken; dt_s: the step.
     """
     data: np.ndarray

@@ -34,7 +34,7 @@ class VecEnv:
     reward_fn: reward_fn(obs, actions, terminated, env) -> (N,); default survival_reward.
     steps_per_action: integration steps per env.step (action repeat).
     max_time_s: episode length (default the scenario's duration): a run reaching it is truncated.
-    reset_fn: reset_fn(rng, count, x0) -> (count, STATE_SIZE) initial states, with rng a numpy Generator
+    reset_fn: reset_fn(rng, count, x0) -> (count, Aircraft.state_size) initial states, with rng a numpy Generator
         seeded by reset(seed) and x0 the scenario's initial state; default: every run at x0.
         With turbulence in the scenario, every episode also flies on a turbulence stream drawn
         from the same generator, so reset(seed) reproduces the gusts too.

@@ -242,7 +242,7 @@ Point operating_point(py::handle source, py::handle state, py::handle controls, 
   p.model = s.aircraft;
   if (untrimmed || !state.is_none()) {
     p.env = s.env;
-    p.x = state.is_none() ? initial_state(s.env.earth, s.initial) : state_from_array(state, "state");
+    p.x = state.is_none() ? initial_state(s.env.earth, s.initial) : state_from_array(state, s.aircraft->layout, "state");
     p.u = controls_with(s.base_controls, controls);
     return p;
   }
@@ -393,7 +393,7 @@ void bind_analysis(py::module_& m) {
   py::class_<PyTrim>(m, "TrimResult",
                      "A trimmed (or failed) flight condition: air data, attitude, controls, forces and the\n"
                      "residuals, in unit-suffixed names; to_dict() is the `trim` object of `fdmkit trim --json`.\n"
-                     "state is the STATE_SIZE-element State on the flat analysis Earth of the trim point; start a run\n"
+                     "state is the state array (Aircraft.state_names) on the flat analysis Earth of the trim point; start a run\n"
                      "from it with Simulation(scenario, trim=result) or scenario.with_trim(result).")
       .def_property_readonly("converged", [](const PyTrim& t) { return t.r.converged; })
       .def_property_readonly("failure", [](const PyTrim& t) { return std::string(failure_name(t.r.failure)); },
@@ -463,7 +463,7 @@ void bind_analysis(py::module_& m) {
       .def_property_readonly("controls", [](const PyTrim& t) { return controls_to_dict(t.r.controls); },
                              "{control name: value}, SI units: every channel, solved and held.")
       .def_property_readonly("state", [](const PyTrim& t) { return state_to_array(t.r.state); },
-                             "The trimmed STATE_SIZE-element State (flat analysis Earth; layout: Simulation.state).")
+                             "The trimmed state array (Aircraft.state_names) (flat analysis Earth; layout: Simulation.state).")
       .def_property_readonly("local_state", [](const PyTrim& t) {
         const LocalVector xl = local_from_state(t.r.env.earth, t.r.state, 0.0);
         py::array_t<double> a(kLocalStateCount);
@@ -569,7 +569,7 @@ void bind_analysis(py::module_& m) {
         "source: a TrimResult (its state and controls), or a scenario (Scenario, file or dict) trimmed\n"
         "as `fdmkit trim` does (its [trim] section, else straight and level at its initial airspeed; a\n"
         "failure raises TrimError). untrimmed=True: about the scenario's initial state as it is; state:\n"
-        "about this STATE_SIZE-element State instead. controls: {name: value} overriding the operating point's.\n"
+        "about this state array (Aircraft.state_names) instead. controls: {name: value} overriding the operating point's.\n"
         "subset: full, longitudinal or lateral; attitude: euler or quaternion; inputs: control names\n"
         "(default elevator_rad aileron_rad rudder_rad throttle_frac); outputs: names (default alpha_rad\n"
         "beta_rad tas_mps nz; see linear_output_names()); step: relative difference step.");

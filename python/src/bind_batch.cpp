@@ -20,19 +20,27 @@ py::array_t<T> adopt(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
 
 using Array2 = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-std::vector<State> states_from(py::handle obj, std::size_t n_default, const State& x0) {
-  std::vector<State> v;
-  if (obj.is_none()) {
-    v.assign(n_default, x0);
-    return v;
-  }
-  auto a = Array2::ensure(obj);
-  if (!a || a.ndim() != 2 || a.shape(1) != State::kSize)
-    throw ModelError("", 0, "initial_states", "expected an array shaped (N, STATE_SIZE)");
-  v.resize(static_cast<std::size_t>(a.shape(0)));
-  for (std::size_t i = 0; i < v.size(); ++i)
-    std::memcpy(v[i].x.data(), a.data() + i * State::kSize, sizeof(v[i].x));
+// (N, state_size) rows into N states of the layout.
+std::vector<State> states_from_rows(const Array2& a, const StateLayout& layout, std::size_t n, const char* what) {
+  const auto size = static_cast<py::ssize_t>(layout.continuous + layout.discrete);
+  if (!a || a.ndim() != 2 || a.shape(1) != size || (n && static_cast<std::size_t>(a.shape(0)) != n))
+    throw ModelError("", 0, what, "expected an array shaped (" + (n ? std::to_string(n) : std::string("N")) + ", " +
+                                      std::to_string(size) + "): this aircraft's state_size");
+  std::vector<State> v(static_cast<std::size_t>(a.shape(0)), State(layout));
+  for (std::size_t i = 0; i < v.size(); ++i) state_from_row(a.data() + i * static_cast<std::size_t>(size), v[i]);
   return v;
+}
+
+std::vector<State> states_from(py::handle obj, std::size_t n_default, const State& x0, const StateLayout& layout) {
+  if (obj.is_none()) return std::vector<State>(n_default, x0);
+  return states_from_rows(Array2::ensure(obj), layout, 0, "initial_states");
+}
+
+py::array_t<double> states_to_array(const std::vector<const State*>& states, const StateLayout& layout) {
+  const auto size = static_cast<py::ssize_t>(layout.continuous + layout.discrete);
+  py::array_t<double> a({static_cast<py::ssize_t>(states.size()), size});
+  for (std::size_t i = 0; i < states.size(); ++i) state_to_row(*states[i], a.mutable_data() + i * static_cast<std::size_t>(size));
+  return a;
 }
 
 // controls: None (the scenario's), an array (10,) shared or (N, 10) per run, or a dict
@@ -75,7 +83,7 @@ py::dict simulate_batch_py(py::handle scenario_obj, py::handle initial_states, p
                            py::object dt_obj, py::object steps_obj, py::object duration_obj, int threads,
                            int record_every, py::handle channels, py::object streams, bool use_schedule) {
   const ScenarioPtr s = scenario_from(scenario_obj, "", py::none(), "<dict>");
-  const State x0 = initial_state(s->env.earth, s->initial);
+  const State x0 = Simulation(*s).state();  // settled, as a single run of the scenario starts
   std::size_t n_default = 0;
   if (!n_obj.is_none()) {
     const long long n = n_obj.cast<long long>();
@@ -83,8 +91,8 @@ py::dict simulate_batch_py(py::handle scenario_obj, py::handle initial_states, p
     n_default = static_cast<std::size_t>(n);
   }
   if (initial_states.is_none() && n_default == 0)
-    throw ModelError("", 0, "initial_states", "give initial_states (N, STATE_SIZE) or n (runs from the scenario's initial state)");
-  std::vector<State> x = states_from(initial_states, n_default, x0);
+    throw ModelError("", 0, "initial_states", "give initial_states (N, state_size) or n (runs from the scenario's initial state)");
+  std::vector<State> x = states_from(initial_states, n_default, x0, s->aircraft->layout);
   if (!initial_states.is_none() && n_default && n_default != x.size())
     throw ModelError("", 0, "n", "n disagrees with the number of initial states");
   const std::size_t n = x.size();
@@ -104,7 +112,7 @@ py::dict simulate_batch_py(py::handle scenario_obj, py::handle initial_states, p
   o.tolerance = s->tolerance;
   o.stop_below_alt_msl = s->stop_below_alt_msl;
   o.ground_alt_msl = s->ground_alt_msl;
-  o.channels = channels_from(channels).names();
+  o.channels = channels_from(channels).requested;
   // Default: every run on the scenario's stream, as N single Simulations of it would be.
   if (streams.is_none()) o.turbulence_streams.assign(n, s->turbulence_stream);
   else o.turbulence_streams = streams.cast<std::vector<std::uint64_t>>();
@@ -116,15 +124,15 @@ py::dict simulate_batch_py(py::handle scenario_obj, py::handle initial_states, p
   }
   const auto N = static_cast<py::ssize_t>(r.runs), T = static_cast<py::ssize_t>(r.samples),
              C = static_cast<py::ssize_t>(r.channels.size());
-  std::vector<double> finals(r.final_states.size() * State::kSize);
-  if (!finals.empty()) std::memcpy(finals.data(), r.final_states.data(), sizeof(double) * finals.size());
+  std::vector<const State*> finals;
+  for (const State& x : r.final_states) finals.push_back(&x);
   std::vector<int> status(r.status.size());
   for (std::size_t i = 0; i < status.size(); ++i) status[i] = static_cast<int>(r.status[i]);
   py::dict d;
   d["data"] = adopt(std::move(r.data), {N, T, C});
   d["time_s"] = adopt(std::move(r.time_s), {T});
   d["channels"] = r.channels;
-  d["final_states"] = adopt(std::move(finals), {N, State::kSize});
+  d["final_states"] = states_to_array(finals, s->aircraft->layout);
   d["status"] = adopt(std::move(status), {N});
   d["steps"] = adopt(std::move(r.steps_taken), {N});
   d["dt_s"] = dt;
@@ -165,7 +173,7 @@ void bind_batch(py::module_& m) {
         "Runs are split across threads, never the operations within a run, so every run is\n"
         "bit-identical to a single Simulation from the same state, whatever `threads`.\n\n"
         "scenario: Scenario, path or dict (aircraft, environment, integrator, input schedule, stop altitude).\n"
-        "initial_states: (N, STATE_SIZE) states (Scenario.initial_state() layout), or None with n = N copies of\n"
+        "initial_states: (N, state_size) states (Scenario.initial_state() layout, Scenario.state_names), or None with n = N copies of\n"
         "  the scenario's initial state.\n"
         "controls: None (the scenario's base controls), (10,) shared or (N, 10) per run in the order of\n"
         "  control_names(), or {name: scalar or (N,) array} over the scenario's base controls.\n"
@@ -176,7 +184,7 @@ void bind_batch(py::module_& m) {
         "  scenario's turbulence_stream, like N single runs of it); ignored without turbulence.\n"
         "use_schedule: apply the scenario's input schedule on top of the controls.\n\n"
         "Returns a dict: data (N, T, C) with NaN after a run stopped, time_s (T,), channels (C names),\n"
-        "final_states (N, STATE_SIZE), status (N,) StepStatus codes, steps (N,) steps taken, dt_s.");
+        "final_states (N, state_size), status (N,) StepStatus codes, steps (N,) steps taken, dt_s.");
 
   py::class_<PyBatch>(m, "SimulationBatch",
                       "N live simulations of one scenario sharing one model, stepped together on the C++\n"
@@ -193,15 +201,10 @@ void bind_batch(py::module_& m) {
            }, py::arg("indices") = py::none(), "Resets the given runs (default all) to the initial state at t = 0.")
       .def("set_states", [](PyBatch& b, py::handle idx, py::handle states) {
              const auto ii = indices_from(idx, b.batch.size());
-             auto a = Array2::ensure(states);
-             if (!a || a.ndim() != 2 || a.shape(1) != State::kSize || static_cast<std::size_t>(a.shape(0)) != ii.size())
-               throw ModelError("", 0, "states", "expected an array shaped (len(indices), 64)");
-             for (std::size_t k = 0; k < ii.size(); ++k) {
-               State x;
-               std::memcpy(x.x.data(), a.data() + k * State::kSize, sizeof(x.x));
-               b.batch.set_state(ii[k], x);
-             }
-           }, py::arg("indices"), py::arg("states"), "Restarts the given runs at t = 0 from these states (K, 64).")
+             const std::vector<State> xs =
+                 states_from_rows(Array2::ensure(states), b.batch.sim(0).model().layout, ii.size(), "states");
+             for (std::size_t k = 0; k < ii.size(); ++k) b.batch.set_state(ii[k], xs[k]);
+           }, py::arg("indices"), py::arg("states"), "Restarts the given runs at t = 0 from these states (K, state_size).")
       .def("set_controls", [](PyBatch& b, const std::vector<std::string>& names, py::handle values) {
              auto a = Array2::ensure(values);
              if (!a || a.ndim() != 2 || static_cast<std::size_t>(a.shape(0)) != b.batch.size() ||
@@ -231,8 +234,9 @@ void bind_batch(py::module_& m) {
            }, py::arg("k") = 1, "Advances every running simulation by k steps.")
       .def("sample", [](const PyBatch& b, py::handle channels) {
              const ChannelSet cs = channels_from(channels);
-             py::array_t<double> out({static_cast<py::ssize_t>(b.batch.size()), static_cast<py::ssize_t>(cs.channels.size())});
-             b.batch.sample(cs.channels, out.mutable_data());
+             const std::vector<Channel>& ch = cs.resolve(b.batch.sim(0).model());
+             py::array_t<double> out({static_cast<py::ssize_t>(b.batch.size()), static_cast<py::ssize_t>(ch.size())});
+             b.batch.sample(ch, out.mutable_data());
              return out;
            }, py::arg("channels"), "(N, C) values of the channels (ChannelSet or names) now.")
       .def_property_readonly("status", [](const PyBatch& b) {
@@ -246,11 +250,10 @@ void bind_batch(py::module_& m) {
         return a;
       })
       .def_property_readonly("states", [](const PyBatch& b) {
-        py::array_t<double> a({static_cast<py::ssize_t>(b.batch.size()), static_cast<py::ssize_t>(State::kSize)});
-        for (std::size_t i = 0; i < b.batch.size(); ++i)
-          std::memcpy(a.mutable_data() + i * State::kSize, b.batch.sim(i).state().x.data(), sizeof(State::x));
-        return a;
-      }, "(N, STATE_SIZE) copy of every run's state.");
+        std::vector<const State*> xs;
+        for (std::size_t i = 0; i < b.batch.size(); ++i) xs.push_back(&b.batch.sim(i).state());
+        return states_to_array(xs, b.batch.sim(0).model().layout);
+      }, "(N, state_size) copy of every run's state.");
 }
 
 }  // namespace fdmkit::python

@@ -103,11 +103,30 @@ Control control_or_throw(const std::string& name) {
   return *c;
 }
 
+// The aircraft of an Aircraft, a Scenario or a file path (for fdmkit.channels).
+AircraftModelPtr channel_model_of(py::handle source) {
+  if (py::isinstance<Scenario>(source)) return source.cast<const Scenario&>().aircraft;
+  if (py::isinstance<Aircraft>(source)) return source.cast<const Aircraft&>().model;
+  // A path: a scenario file names its aircraft, an aircraft file has none.
+  const std::string path = py::str(source);
+  if (parse_toml_file(path).contains("aircraft")) return scenario_from(source, "", py::none(), path)->aircraft;
+  return aircraft_from(source, "");
+}
+
 }  // namespace
 
+const std::vector<Channel>& ChannelSet::resolve(const AircraftModel& model) const {
+  if (model_ != &model) {
+    channels_ = resolve_channels(model, requested, "");
+    model_ = &model;
+  }
+  return channels_;
+}
+
 std::vector<std::string> ChannelSet::names() const {
+  if (!model_) return requested;
   std::vector<std::string> v;
-  for (const Channel* c : channels) v.emplace_back(c->name);
+  for (const Channel& c : channels_) v.emplace_back(c.name);
   return v;
 }
 
@@ -157,29 +176,47 @@ ChannelSet channels_from(py::handle names) {
     if (PyUnicode_Check(names.ptr())) v.push_back(names.cast<std::string>());
     else v = names.cast<std::vector<std::string>>();
     if (v.empty()) throw ModelError("", 0, "channels", "expected at least one channel name (None for all)");
+    for (const std::string& n : v)
+      if (!is_channel_name(n))
+        throw ModelError("", 0, "channels", "unknown column '" + n + "' (fdmkit.channels(aircraft) lists an aircraft's)");
   }
-  return ChannelSet{resolve_channels(v, "")};
+  return ChannelSet{v};
+}
+
+void state_from_row(const double* row, State& x) {
+  std::copy(row, row + x.x.size(), x.x.begin());
+  std::copy(row + x.x.size(), row + x.x.size() + x.d.size(), x.d.begin());
+}
+
+void state_to_row(const State& x, double* row) {
+  std::copy(x.x.begin(), x.x.end(), row);
+  std::copy(x.d.begin(), x.d.end(), row + x.x.size());
 }
 
 py::array_t<double> state_to_array(const State& x) {
-  py::array_t<double> a(State::kSize);
-  std::memcpy(a.mutable_data(), x.x.data(), sizeof(x.x));
+  py::array_t<double> a(static_cast<py::ssize_t>(x.x.size() + x.d.size()));
+  state_to_row(x, a.mutable_data());
   return a;
 }
 
-State state_from_array(py::handle obj, const char* what) {
-  State x;
+State state_from_array(py::handle obj, const StateLayout& layout, const char* what) {
+  State x(layout);
+  const std::size_t n = x.x.size() + x.d.size();
+  const std::string sizes = std::to_string(n) + " doubles: this aircraft's " + std::to_string(x.x.size()) +
+                            " continuous states and " + std::to_string(x.d.size()) + " discrete values";
   if (PyBytes_Check(obj.ptr())) {
     const std::string b = obj.cast<std::string>();
-    if (b.size() != sizeof(x.x))
-      throw ModelError("", 0, what, "expected " + std::to_string(sizeof(x.x)) + " bytes (" + std::to_string(State::kSize) + " doubles)");
-    std::memcpy(x.x.data(), b.data(), sizeof(x.x));
+    if (b.size() != n * sizeof(double))
+      throw ModelError("", 0, what, "expected " + std::to_string(n * sizeof(double)) + " bytes (" + sizes + ")");
+    std::vector<double> v(n);
+    std::memcpy(v.data(), b.data(), b.size());
+    state_from_row(v.data(), x);
     return x;
   }
   auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
-  if (!a || a.ndim() != 1 || a.shape(0) != State::kSize)
-    throw ModelError("", 0, what, "expected an array of " + std::to_string(State::kSize) + " numbers");
-  std::memcpy(x.x.data(), a.data(), sizeof(x.x));
+  if (!a || a.ndim() != 1 || static_cast<std::size_t>(a.shape(0)) != n)
+    throw ModelError("", 0, what, "expected an array of " + sizes);
+  state_from_row(a.data(), x);
   return x;
 }
 
@@ -198,6 +235,13 @@ void bind_io(py::module_& m) {
       .def_property_readonly("name", [](const Aircraft& a) { return a.model->name; })
       .def_property_readonly("source_file", [](const Aircraft& a) { return a.model->source_file; })
       .def_property_readonly("mass_kg", [](const Aircraft& a) { return a.model->mass.mass; })
+      .def_property_readonly("state_names", [](const Aircraft& a) { return state_names(a.model->layout); },
+                             "Names of the state array's elements: the continuous states (rigid body, then the\n"
+                             "sub-states this aircraft has), then the discrete values (turbulence, latches).")
+      .def_property_readonly("state_size", [](const Aircraft& a) {
+        return a.model->layout.continuous + a.model->layout.discrete; }, "Length of its state arrays.")
+      .def_property_readonly("continuous_state_size", [](const Aircraft& a) { return a.model->layout.continuous; },
+                             "How many of the state array's elements are integrated (the first ones).")
       .def_property_readonly("cg_m", [](const Aircraft& a) {
         const Vec3& c = a.model->mass.cg_B;
         return std::vector<double>{c.x(), c.y(), c.z()};
@@ -265,7 +309,7 @@ void bind_io(py::module_& m) {
                     })
       .def_property("output_columns", [](const Scenario& s) { return s.output.columns; },
                     [](Scenario& s, const std::vector<std::string>& c) {
-                      resolve_channels(c, s.source_file);
+                      resolve_channels(*s.aircraft, c, s.source_file);
                       s.output.columns = c;
                     })
       .def_property_readonly("earth", [](const Scenario& s) {
@@ -280,7 +324,9 @@ void bind_io(py::module_& m) {
                              "{control name: value} before the input schedule, SI units.")
       .def("set_base_control", [](Scenario& s, const std::string& name, double v) { s.base_controls[control_or_throw(name)] = v; },
            py::arg("name"), py::arg("value"))
-      .def("initial_state", [](const Scenario& s) { return state_to_array(initial_state(s.env.earth, s.initial)); },
+      .def_property_readonly("state_names", [](const Scenario& s) { return state_names(s.aircraft->layout); },
+                             "Names of the state array's elements (continuous states, then discrete values).")
+      .def("initial_state", [](const Scenario& s) { return state_to_array(Simulation(s).state()); },
            "The 64-element state at the initial condition (layout: Simulation.state).")
       .def("copy", [](const Scenario& s) { return std::make_shared<Scenario>(s); })
       .def_property_readonly("trim", &scenario_trim,
@@ -324,13 +370,18 @@ void bind_io(py::module_& m) {
       .def(py::init([](py::handle names) { return channels_from(names); }), py::arg("names") = py::none(),
            "names: a list of channel names, or None for every channel. Unknown names raise ValueError.")
       .def_property_readonly("names", &ChannelSet::names)
-      .def("__len__", [](const ChannelSet& c) { return c.channels.size(); });
+      .def("__len__", [](const ChannelSet& c) { return c.names().size(); });
 
-  m.def("channels", [] {
+  m.def("channels", [](py::handle source) {
           std::vector<std::pair<std::string, std::string>> v;
-          for (const auto& c : all_channels()) v.emplace_back(std::string(c.name), std::string(c.description));
+          const AircraftModelPtr model = source.is_none() ? nullptr : channel_model_of(source);
+          const std::vector<Channel> all = model ? model_channels(*model) : model_channels(AircraftModel{});
+          for (const auto& c : all) v.emplace_back(c.name, c.description);
           return v;
-        }, "Every output channel as (name with unit suffix, description), in CSV column order.");
+        }, py::arg("aircraft") = py::none(),
+        "The output channels of an aircraft (an Aircraft, a Scenario or a path) as (name with unit suffix,\n"
+        "description), in CSV column order; without one, those every aircraft has (each contact point,\n"
+        "tank and engine adds its own: gear_normal_0_n, fuel_0_kg, engine_0_thrust_n, ...).");
   m.def("control_names", [] {
           std::vector<std::string> v;
           for (auto n : kControlNames) v.emplace_back(n);

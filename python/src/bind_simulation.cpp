@@ -68,16 +68,18 @@ struct PySimulation {
 
   py::dict outputs(py::handle names) const {
     const ChannelSet cs = channels_from(names);
-    std::vector<double> v(cs.channels.size());
-    sample_channels(cs.channels, sim, origin, v.data());
+    const std::vector<Channel>& ch = cs.resolve(sim.model());
+    std::vector<double> v(ch.size());
+    sample_channels(ch, sim, origin, v.data());
     py::dict d;
-    for (std::size_t i = 0; i < v.size(); ++i) d[py::str(std::string(cs.channels[i]->name))] = v[i];
+    for (std::size_t i = 0; i < v.size(); ++i) d[py::str(ch[i].name)] = v[i];
     return d;
   }
 
   py::array_t<double> sample(const ChannelSet& cs) const {
-    py::array_t<double> a(static_cast<py::ssize_t>(cs.channels.size()));
-    sample_channels(cs.channels, sim, origin, a.mutable_data());
+    const std::vector<Channel>& ch = cs.resolve(sim.model());
+    py::array_t<double> a(static_cast<py::ssize_t>(ch.size()));
+    sample_channels(ch, sim, origin, a.mutable_data());
     return a;
   }
 
@@ -88,7 +90,8 @@ struct PySimulation {
     const double rate = rate_obj.is_none() ? scenario->output.rate_hz : rate_obj.cast<double>();
     if (!(rate >= 0.0) || !std::isfinite(rate)) throw ModelError("", 0, "rate_hz", "expected a rate >= 0 (0: every step)");
     const double until = until_obj.is_none() ? scenario->duration : until_obj.cast<double>();
-    const std::size_t nc = cs.channels.size();
+    const std::vector<Channel>& ch = cs.resolve(sim.model());
+    const std::size_t nc = ch.size();
     std::vector<double> buf;
     {
       py::gil_scoped_release nogil;
@@ -106,7 +109,7 @@ struct PySimulation {
           while (static_cast<double>(next_row) * out_dt <= t + 1e-9 * dt) ++next_row;
         }
         buf.resize(buf.size() + nc);
-        sample_channels(cs.channels, sim, origin, buf.data() + buf.size() - nc);
+        sample_channels(ch, sim, origin, buf.data() + buf.size() - nc);
       };
       write();
       while (sim.steps() < target) {
@@ -122,7 +125,7 @@ struct PySimulation {
       py::array_t<double> col(static_cast<py::ssize_t>(rows));
       double* p = col.mutable_data();
       for (std::size_t i = 0; i < rows; ++i) p[i] = buf[i * nc + j];
-      d[py::str(std::string(cs.channels[j]->name))] = col;
+      d[py::str(ch[j].name)] = col;
     }
     return d;
   }
@@ -132,8 +135,9 @@ struct PySimulation {
   py::tuple run_final(py::handle names, py::object until_obj) {
     const ChannelSet cs = channels_from(names);
     const double until = until_obj.is_none() ? scenario->duration : until_obj.cast<double>();
-    py::array_t<double> before(static_cast<py::ssize_t>(cs.channels.size()));
-    py::array_t<double> after(static_cast<py::ssize_t>(cs.channels.size()));
+    const std::vector<Channel>& ch = cs.resolve(sim.model());
+    py::array_t<double> before(static_cast<py::ssize_t>(ch.size()));
+    py::array_t<double> after(static_cast<py::ssize_t>(ch.size()));
     double* pb = before.mutable_data();
     double* pa = after.mutable_data();
     {
@@ -150,9 +154,9 @@ struct PySimulation {
         if (status != StepStatus::Ok) break;
       }
       const Controls u_prev = scenario->inputs.at(t_prev, base);
-      sample_channels_at(cs.channels, *scenario->aircraft, sim.environment(), prev, u_prev, t_prev, origin, pb);
-      if (stepped && status != StepStatus::NonFiniteState) sample_channels(cs.channels, sim, origin, pa);
-      else std::copy(pb, pb + cs.channels.size(), pa);
+      sample_channels_at(ch, *scenario->aircraft, sim.environment(), prev, u_prev, t_prev, origin, pb);
+      if (stepped && status != StepStatus::NonFiniteState) sample_channels(ch, sim, origin, pa);
+      else std::copy(pb, pb + ch.size(), pa);
     }
     return py::make_tuple(before, after);
   }
@@ -170,7 +174,10 @@ struct PySimulation {
     d["v_IB_I_mps"] = slice(3, 3);
     d["q_IB"] = slice(6, 4);
     d["w_IB_B_radps"] = slice(10, 3);
-    d["sub_states"] = slice(State::kSubStart, State::kMaxSub);
+    // Every sub-state and discrete value by its name (Aircraft.state_names).
+    const StateLayout& l = sim.model().layout;
+    for (std::size_t i = State::kRigid; i < x.x.size(); ++i) d[py::str(l.continuous_names[i])] = x.x[i];
+    for (std::size_t i = 0; i < x.d.size(); ++i) d[py::str(l.discrete_names[i])] = x.d[i];
     return d;
   }
 };
@@ -197,18 +204,22 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("steps", [](const Snapshot& s) { return s.sim.steps(); })
       .def_property_readonly("state", [](const Snapshot& s) { return state_to_array(s.sim.state()); })
       .def_property_readonly("state_bytes", [](const Snapshot& s) {
-        return py::bytes(reinterpret_cast<const char*>(s.sim.state().x.data()), sizeof(State::x));
-      }, "The STATE_SIZE-double State as raw bytes (State is trivially copyable).");
+        const py::array_t<double> a = state_to_array(s.sim.state());
+        return py::bytes(reinterpret_cast<const char*>(a.data()), sizeof(double) * static_cast<std::size_t>(a.size()));
+      }, "The state array (Aircraft.state_names) as raw bytes.")
+      .def_property_readonly("layout_version", [](const Snapshot&) { return SimulationSnapshot::kVersion; },
+                             "Version of the state layout the snapshot was taken with.");
 
   py::class_<PySimulation>(m, "Simulation",
       "One simulation of a scenario: the shared immutable aircraft model, its own state, time,\n"
       "controls and integrator. The GIL is released while C++ steps.\n\n"
       "  sim = fdmkit.Simulation('scenarios/nesc/atmos_01.toml')\n"
       "  sim.run(10.0); print(sim.time_s, sim.outputs()['alt_msl_m'])\n\n"
-      "State layout (STATE_SIZE = 80 doubles, Simulation.state): [0:3] r_I_m position of the CG in the inertial\n"
-      "frame I (flat Earth: NED of the origin), [3:6] v_IB_I_mps inertial velocity, [6:10] q_IB\n"
-      "attitude quaternion (w, x, y, z), [10:13] w_IB_B_radps body rates relative to I, [13:70] sub-states (actuators, engines, fuel), [70:74] held\n"
-      "control-law commands, [74:80] turbulence.\n\n"
+      "State layout (owned by the aircraft: Simulation.state_names, Aircraft.state_size): [0:3] r_I_m position\n"
+      "of the CG in the inertial frame I (flat Earth: NED of the origin), [3:6] v_IB_I_mps inertial velocity,\n"
+      "[6:10] q_IB attitude quaternion (w, x, y, z), [10:13] w_IB_B_radps body rates relative to I, then only\n"
+      "the sub-states this aircraft has (actuators, engines, fuel, stall memory), then the discrete values\n"
+      "(turbulence, engine failure latches, held control-law commands).\n\n"
       "A Simulation is not thread-safe: use one per thread (they may share a Scenario).")
       .def(py::init([](py::handle scenario, py::handle trim) {
              ScenarioPtr s = scenario_from(scenario, "", py::none(), "<dict>");
@@ -230,12 +241,15 @@ void bind_simulation(py::module_& m) {
                              "A copy of the scenario this simulation was made from.")
       .def_property_readonly("aircraft", [](const PySimulation& s) { return Aircraft{s.scenario->aircraft}; })
       .def_property_readonly("state", [](const PySimulation& s) { return state_to_array(s.sim.state()); },
-                             "A copy of the STATE_SIZE-element state vector (layout in the class docstring).")
+                             "A copy of the state array (layout in the class docstring; names: state_names).")
+      .def_property_readonly("state_names", [](const PySimulation& s) { return state_names(s.sim.model().layout); },
+                             "Names of the state array's elements, with units.")
       .def_property_readonly("state_dict", &PySimulation::state_fields,
-                             "The state as named fields with units: time_s, r_I_m, v_IB_I_mps, q_IB, w_IB_B_radps, sub_states.")
-      .def("set_state", [](PySimulation& s, py::handle x) { s.sim.set_state(state_from_array(x, "state")); },
+                             "The state as named fields with units: time_s, r_I_m, v_IB_I_mps, q_IB, w_IB_B_radps, then every\n"
+                             "sub-state and discrete value by its name (state_names).")
+      .def("set_state", [](PySimulation& s, py::handle x) { s.sim.set_state(state_from_array(x, s.sim.model().layout, "state")); },
            py::arg("x"),
-           "Replaces the state (an array of STATE_SIZE numbers or 8 * STATE_SIZE bytes); the time is kept and the\n"
+           "Replaces the state (an array of Aircraft.state_size numbers, or its bytes); the time is kept and the\n"
            "integrator's history is cleared (as after a restart).")
       .def("outputs", &PySimulation::outputs, py::arg("channels") = py::none(),
            "{channel name: value} of every output channel (or of `channels`) now; the same channels\n"

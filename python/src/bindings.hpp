@@ -29,10 +29,17 @@ struct Aircraft {
 
 using ScenarioPtr = std::shared_ptr<Scenario>;
 
-// A resolved list of output channels: names are looked up once, then sampled by pointer.
+// A list of output channels by name (empty: every channel of the model). The channels depend on
+// the aircraft (its contact points, tanks and engines), so they are resolved for a model on first
+// use and kept for the next calls with the same model.
 struct ChannelSet {
-  std::vector<const Channel*> channels;
-  std::vector<std::string> names() const;
+  explicit ChannelSet(std::vector<std::string> names) : requested(std::move(names)) {}
+  std::vector<std::string> requested;
+  const std::vector<Channel>& resolve(const AircraftModel& model) const;
+  std::vector<std::string> names() const;  // the resolved names (or the requested before any use)
+ private:
+  mutable const AircraftModel* model_ = nullptr;
+  mutable std::vector<Channel> channels_;
 };
 
 // Python dict (nested dicts, lists, bool, int, float, str, NumPy scalars/arrays) -> TOML table.
@@ -49,9 +56,19 @@ AircraftModelPtr aircraft_from(py::handle source, const std::string& file);
 // A channel list from None (all), a ChannelSet or a sequence of names.
 ChannelSet channels_from(py::handle names);
 
-// NumPy helpers for State (64 doubles).
+// NumPy helpers for State: one flat array, the continuous states then the discrete values, in the
+// model's layout (Aircraft.state_names).
 py::array_t<double> state_to_array(const State& x);
-State state_from_array(py::handle obj, const char* what);
+State state_from_array(py::handle obj, const StateLayout& layout, const char* what);
+// The state array's element names: the layout's continuous names, then its discrete names.
+inline std::vector<std::string> state_names(const StateLayout& l) {
+  std::vector<std::string> v = l.continuous_names;
+  v.insert(v.end(), l.discrete_names.begin(), l.discrete_names.end());
+  return v;
+}
+// Row i of an (N, size) array into x (of the layout's sizes), and back.
+void state_from_row(const double* row, State& x);
+void state_to_row(const State& x, double* row);
 
 // Control channels by boundary name (ValueError listing the known names).
 Control control_by_name(const std::string& name);

@@ -12,7 +12,6 @@ PYBIND11_MODULE(_fdmkit, m) {
   m.attr("__version__") = FDMKIT_VERSION;
   m.attr("git_revision") = FDMKIT_GIT_REV;
   m.attr("source_dir") = FDMKIT_SOURCE_DIR;
-  m.attr("STATE_SIZE") = fdmkit::State::kSize;  // length of every state vector (layout: Simulation.state)
 
   // Created once and kept for the life of the process (the module holds a reference too).
   static PyObject* model_error = PyErr_NewExceptionWithDoc(

@@ -217,7 +217,7 @@ def test_trimmed_climb_balances_the_forces(fm):
     assert t.qbar_pa == pytest.approx(0.5 * t.density_kgpm3 * t.tas_mps ** 2, rel=1e-12)
     assert t.alpha_deg == pytest.approx(math.degrees(t.alpha_rad), rel=1e-12)
     assert t.elevator_deg == pytest.approx(math.degrees(t.controls["elevator_rad"]), rel=1e-12)
-    assert t.state.shape == (fm.STATE_SIZE,) and t.local_state.shape == (12,)
+    assert t.state.shape == (t.aircraft.state_size,) and t.local_state.shape == (12,)
     assert t.local_state[0] == pytest.approx(t.tas_mps * math.cos(a), rel=1e-9)  # u, no wind, beta 0
 
 

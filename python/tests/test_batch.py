@@ -27,7 +27,7 @@ def test_batch_is_bit_identical_to_single_runs_for_any_thread_count(fm):
     results = [fm.simulate_batch(CRUISE, x, controls, steps=steps, threads=t, record_every=every)
                for t in (1, 2, 4)]
     r = results[0]
-    assert r.data.shape == (n, steps // every + 1, len(fm.channels()))
+    assert r.data.shape == (n, steps // every + 1, len(fm.channels(CRUISE)))
     for other in results[1:]:
         assert np.array_equal(other.data, r.data)
         assert np.array_equal(other.final_states, r.final_states)
@@ -74,7 +74,7 @@ def test_stopped_runs_end_with_nan_and_their_status(fm):
 
 
 def test_batch_errors(fm):
-    with pytest.raises(ValueError, match=r"\(N, STATE_SIZE\)"):
+    with pytest.raises(ValueError, match=r"\(N, %d\): this aircraft's state_size" % fm.load_aircraft(str(ROOT / "aircraft/aerosonde.toml")).state_size):
         fm.simulate_batch(CRUISE, np.zeros((3, 5)))
     with pytest.raises(ValueError, match="turbulence_streams"):
         fm.simulate_batch(CRUISE, n=2, turbulence_streams=[1, 2, 3], steps=1)

@@ -37,8 +37,12 @@ def test_run_scenario_matches_the_command(fm, cli, tmp_path):
 
 def test_outputs_name_every_channel_with_its_unit(fm):
     sim = fm.Simulation(CRUISE)
-    names = [n for n, _ in fm.channels()]
+    names = [n for n, _ in fm.channels(CRUISE)]
     assert list(sim.outputs()) == names
+    # Every aircraft's channels, then the Aerosonde's one electric engine (no gear, no tanks).
+    common = [n for n, _ in fm.channels()]
+    assert [n for n in names if n not in common] == ["engine_0_thrust_n", "engine_0_rpm", "engine_0_fuel_flow_kgps",
+                                                     "engine_0_prop_efficiency", "engine_0_failure"]
     out = sim.outputs(["alt_msl_m", "tas_mps"])
     assert out["alt_msl_m"] == pytest.approx(300.0)
     assert out["tas_mps"] == pytest.approx(25.0)
@@ -50,7 +54,14 @@ def test_state_array_and_named_fields_agree(fm):
     sim = fm.Simulation(CRUISE)
     sim.step(10)
     x, d = sim.state, sim.state_dict
-    assert x.shape == (fm.STATE_SIZE,)
+    # The Aerosonde's layout: the rigid body (13), no sub-states (its electric motor has none), then
+    # the discrete values: 6 turbulence, 2 latches of its one engine.
+    assert x.shape == (sim.aircraft.state_size,) == (13 + 6 + 2,)
+    assert sim.aircraft.continuous_state_size == 13
+    assert sim.state_names[13:] == ["turb_u_mps", "turb_v_mps", "turb_w_mps", "turb_p_radps", "turb_q_radps",
+                                    "turb_r_radps", "engine_0_failure", "engine_0_held_throttle_frac"]
+    for i, name in enumerate(sim.state_names[13:], start=13):
+        assert d[name] == x[i]
     np.testing.assert_array_equal(d["r_I_m"], x[0:3])
     np.testing.assert_array_equal(d["v_IB_I_mps"], x[3:6])
     np.testing.assert_array_equal(d["q_IB"], x[6:10])
@@ -84,7 +95,7 @@ def test_save_and_restore_resume_bit_for_bit(fm):
     np.testing.assert_array_equal(sim.state, saved.state)
     sim.step(300)
     np.testing.assert_array_equal(sim.state, after)
-    assert np.frombuffer(saved.state_bytes, dtype=np.float64).shape == (fm.STATE_SIZE,)
+    assert np.frombuffer(saved.state_bytes, dtype=np.float64).shape == (sim.aircraft.state_size,)
     with pytest.raises(ValueError, match="another Simulation"):
         fm.Simulation(CRUISE).restore_state(saved)
 
@@ -154,7 +165,7 @@ def test_dict_errors_name_the_key(fm):
         fm.load_scenario({"initial": {"x": {1, 2}}})
     with pytest.raises(ValueError, match="unknown control channel"):
         fm.Simulation(BALLISTIC).control_handle("elevator_deg_per_s")
-    with pytest.raises(ValueError, match=str(fm.STATE_SIZE)):
+    with pytest.raises(ValueError, match=str(fm.Simulation(BALLISTIC).aircraft.state_size)):
         fm.Simulation(BALLISTIC).set_state(np.zeros(3))
     with pytest.raises(ValueError, match="unknown column 'nope'"):
         fm.ChannelSet(["nope"])

@@ -160,7 +160,10 @@ State TrimProblem::on_round_earth(const State& x) const {
   ic.w_B = x.w_IB_B();
   ic.rates_frame = RatesFrame::Ned;
   State xr = initial_state(earth_env.earth, ic);
-  for (int i = State::kRigid; i < State::kSize; ++i) xr.x[i] = x.x[i];  // engine, law and other sub-states
+  // Engine, law and other sub-states, and the discrete values, as the flat-Earth state has them.
+  xr.x.resize(x.x.size());
+  for (std::size_t i = State::kRigid; i < x.x.size(); ++i) xr.x[i] = x.x[i];
+  xr.d = x.d;
   return xr;
 }
 

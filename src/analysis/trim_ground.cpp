@@ -132,7 +132,7 @@ TrimResult solve_ground_trim(const AircraftModel& model, const Environment& scen
   res.rudder_rad = req.controls[Control::Rudder];
   res.thrust_n = ev.f_thrust_B.norm();
   res.nz = -(ev.f_aero_B + ev.f_thrust_B).z() / weight;
-  for (std::size_t i = 0; i < model.gear.size() && i < std::size_t(kMaxGear); ++i)
+  for (std::size_t i = 0; i < model.gear.size(); ++i)
     res.gear.push_back({model.gear[i].name, ev.gear.normal[i], ev.gear.compression[i]});
   res.initial.position = Geodetic{req.lat_rad, req.lon_rad, P.ground + z[kHeight]};
   res.initial.attitude_N = {z[kPhi], z[kTheta], P.psi};
@@ -145,7 +145,7 @@ TrimResult solve_ground_trim(const AircraftModel& model, const Environment& scen
   }
   // Why not: a thrust the tyres cannot hold, a contact point carrying nothing, or an equation.
   double grip = 0.0;
-  for (std::size_t i = 0; i < model.gear.size() && i < std::size_t(kMaxGear); ++i) {
+  for (std::size_t i = 0; i < model.gear.size(); ++i) {
     const GearContact& g = model.gear[i];
     const double b = g.brake == BrakeGroup::Left    ? std::clamp(req.controls[Control::Brake] + req.controls[Control::BrakeLeft], 0.0, 1.0)
                      : g.brake == BrakeGroup::Right ? std::clamp(req.controls[Control::Brake] + req.controls[Control::BrakeRight], 0.0, 1.0)

@@ -1,5 +1,5 @@
 // Control-surface actuators: each channel with a time constant or a rate limit has its position in
-// State::kActuator + channel and follows its target (the command plus its trim input, the sum
+// the state (layout.actuator[channel]) and follows its target (the command plus its trim input, the sum
 // clamped to the limits) by a rate-limited first-order lag. Channels without dynamics are at
 // their target at once.
 #include "fdmkit/dynamics/actuators.hpp"
@@ -44,7 +44,8 @@ double actuator_rate(const ActuatorSpec& a, double position, double target) {
 Controls surface_positions(const AircraftModel& model, const State& x, const Controls& commands) {
   Controls s;
   for (int c = 0; c < kControlCount; ++c) {
-    s.u[c] = model.actuators[c].dynamic() ? x.x[State::kActuator + c] : actuator_target(model, commands, c);
+    const int o = model.layout.actuator[c];
+    s.u[c] = o >= 0 ? x.x[static_cast<std::size_t>(o)] : actuator_target(model, commands, c);
   }
   return s;
 }
@@ -56,18 +57,18 @@ Controls settled_surfaces(const AircraftModel& model, const Controls& commands) 
 }
 
 void settle_actuators(const AircraftModel& model, const Controls& commands, State& x) {
-  // Only channels with dynamics own their slot; the others stay 0 (the state then does not depend
-  // on the commands it was settled with).
+  // Only channels with dynamics have a state.
   for (int c = 0; c < kControlCount; ++c)
-    x.x[State::kActuator + c] = model.actuators[c].dynamic() ? actuator_target(model, commands, c) : 0.0;
+    if (const int o = model.layout.actuator[c]; o >= 0) x.x[static_cast<std::size_t>(o)] = actuator_target(model, commands, c);
 }
 
 void actuator_rates(const AircraftModel& model, const State& x, const Controls& commands,
                     StateDerivative& xdot) {
   for (int c = 0; c < kControlCount; ++c) {
-    const ActuatorSpec& a = model.actuators[c];
-    xdot.x[State::kActuator + c] =
-        a.dynamic() ? actuator_rate(a, x.x[State::kActuator + c], actuator_target(model, commands, c)) : 0.0;
+    const int o = model.layout.actuator[c];
+    if (o < 0) continue;
+    const auto k = static_cast<std::size_t>(o);
+    xdot.x[k] = actuator_rate(model.actuators[c], x.x[k], actuator_target(model, commands, c));
   }
 }
 

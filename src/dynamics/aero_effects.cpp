@@ -42,22 +42,19 @@ double stall_alpha0(const AeroModel& aero, double flap) {
 
 void settle_aero_memory(const AircraftModel& model, State& x) {
   // Analyses and runs start on the attached branch.
-  (void)model;
-  x.x[State::kAeroMemory] = 0.0;
+  if (model.layout.aero_memory >= 0) x.x[static_cast<std::size_t>(model.layout.aero_memory)] = 0.0;
 }
 
 void aero_memory_rates(const AircraftModel& model, const State& x, const Evaluation& ev,
                        StateDerivative& xdot) {
+  const int o = model.layout.aero_memory;
+  if (o < 0) return;  // no hysteresis: no memory
   const StallBlend& st = model.aero.stall;
-  if (!st.enabled || !(st.hysteresis > 0.0) || (model.daveml && model.daveml->aero)) {
-    xdot.x[State::kAeroMemory] = 0.0;
-    return;
-  }
-  const double m = x.x[State::kAeroMemory];
+  const double m = x.x[static_cast<std::size_t>(o)];
   const double a0 = stall_alpha0(model.aero, ev.surfaces[Control::Flap]);
   const double threshold = m >= 0.5 ? a0 - st.hysteresis : a0;
   const double target = std::abs(ev.air.alpha) > threshold ? 1.0 : 0.0;
-  xdot.x[State::kAeroMemory] = (target - m) / st.hysteresis_time_constant;
+  xdot.x[static_cast<std::size_t>(o)] = (target - m) / st.hysteresis_time_constant;
 }
 
 }  // namespace fdmkit

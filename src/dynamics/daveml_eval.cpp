@@ -140,33 +140,33 @@ void daveml_control_law(const AircraftModel& model, const State& x, const Evalua
                         const Controls& u, double t, Workspace& ws, Controls& u_out) {
   u_out = u;
   if (!model.daveml || !model.daveml->control) return;
-  const int held = model.daveml->held_state_index;
+  const int held = model.layout.daveml_law;
   if (held >= 0) {
     int k = 0;
     for (const DaveOutputBinding& o : model.daveml->control->outputs)
-      if (o.target == DaveTarget::Control) u_out.u[static_cast<std::size_t>(o.control)] = x.x[static_cast<std::size_t>(held + k++)];
+      if (o.target == DaveTarget::Control) u_out.u[static_cast<std::size_t>(o.control)] = x.d[static_cast<std::size_t>(held + k++)];
     return;
   }
-  const int hc = model.daveml->held_commands_index;
-  control_outputs(model, ev, u, t, hc >= 0 ? x.x.data() + hc : nullptr, ws,
+  const int hc = model.layout.daveml_commands;
+  control_outputs(model, ev, u, t, hc >= 0 ? x.d.data() + hc : nullptr, ws,
                   [&](int, std::size_t c, double value) { u_out.u[c] = value; });
 }
 
 void daveml_sample_control_law(const AircraftModel& model, const Environment& env, const Controls& u,
-                               double t, State& x) {
+                               double t, Workspace& ws, State& x) {
   if (!model.daveml || !model.daveml->control) return;
   const DaveMLModel& dm = *model.daveml;
-  if (dm.held_commands_index >= 0) {
+  const StateLayout& l = model.layout;
+  if (l.daveml_commands >= 0) {
     const auto& sch = dm.control->schedules;
-    for (std::size_t k = 0; k < sch.size(); ++k) x.x[static_cast<std::size_t>(dm.held_commands_index) + k] = sch[k].at(t);
+    for (std::size_t k = 0; k < sch.size(); ++k) x.d[static_cast<std::size_t>(l.daveml_commands) + k] = sch[k].at(t);
   }
-  if (dm.held_state_index < 0) return;
-  Workspace ws;
-  Evaluation ev;
+  if (l.daveml_law < 0) return;
+  Evaluation& ev = ws.scratch;
   evaluate(model, env, x, u, t, ws, ev);
-  const int held = dm.held_state_index;
+  const int held = l.daveml_law;
   control_outputs(model, ev, u, t, nullptr, ws,
-                  [&](int k, std::size_t, double value) { x.x[static_cast<std::size_t>(held + k)] = value; });
+                  [&](int k, std::size_t, double value) { x.d[static_cast<std::size_t>(held + k)] = value; });
 }
 
 void daveml_aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, double rho,

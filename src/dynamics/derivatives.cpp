@@ -33,6 +33,7 @@ AirData air_data(const Vec3& v_AB_B, const Vec3& w_AB_B, double rho, double soun
 void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env, const State& x,
                              const Controls& u, double t, double alpha_dot, Workspace& ws,
                              Evaluation& ev) {
+  ev.size_for(model);
   ev.mass = mass_properties(model, x);
   const Vec3 r_I = x.r_I();
   const Quat q = x.q_IB().normalized();
@@ -48,9 +49,9 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   const Mat3 R_NB = ev.R_IN.transpose() * ev.R_IB;
   ev.wind_N = env.wind.velocity_N(WindQuery{t, ev.geodetic.alt, R_NB, v_EB_I.norm()});
 
-  // Turbulence (held in the state over the step) is a velocity and a rotation of the air mass.
-  const Eigen::Map<const Vec3> turb_v(x.x.data() + State::kTurbulence);
-  const Eigen::Map<const Vec3> turb_w(x.x.data() + State::kTurbulence + 3);
+  // Turbulence (held in the discrete state over the step) is a velocity and a rotation of the air mass.
+  const Eigen::Map<const Vec3> turb_v(x.d.data() + model.layout.turbulence);
+  const Eigen::Map<const Vec3> turb_w(x.d.data() + model.layout.turbulence + 3);
   const Vec3 v_AB_B = R_BI * (v_EB_I - ev.R_IN * ev.wind_N) - turb_v;
   const Vec3 w_AB_B = x.w_IB_B() - R_BI * omega_IE_I - turb_w;  // the air mass turns with the Earth
   ev.atmosphere = env.atmosphere.at_geometric(ev.geodetic.alt);
@@ -63,7 +64,7 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   ev.commands = uc;
   ev.surfaces = surface_positions(model, x, uc);
   const Controls& us = ev.surfaces;
-  ev.aero_memory = x.x[State::kAeroMemory];
+  ev.aero_memory = model.layout.aero_memory >= 0 ? x.x[static_cast<std::size_t>(model.layout.aero_memory)] : 0.0;
   aero_wrench(model, ev.air, ev.geodetic.alt, ev.atmosphere.density, alpha_dot, us, ws, ev);
   thrust_wrench(model, x, us, ws, ev);
   if (model.daveml)
@@ -89,15 +90,18 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   const Vec3 w = x.w_IB_B();
   const Vec3 moment = ev.m_aero_B + ev.m_thrust_B + ev.gear.m_B;
   Vec3 h_dot = moment - w.cross(mp.inertia_B * w);
-  if (!model.tanks.empty())
-    h_dot -= inertia_rate(model, mp, tank_drain_rates(model, x, ev.fuel_flow_kgps.data())) * w;
+  if (!model.tanks.empty()) {
+    tank_drain_rates(model, x, ev.fuel_flow_kgps.data(), ev.tank_rate_kgps.data());
+    h_dot -= inertia_rate(model, mp, ev.tank_rate_kgps.data()) * w;
+  }
   ev.w_dot_B = mp.inertia_inv_B * h_dot;
 }
 
 }  // namespace
 
-void evaluate(const AircraftModel& model, const Environment& env, const State& x,
+void evaluate(const AircraftModel& model, const Environment& env, const State& x_in,
               const Controls& u, double t, Workspace& ws, Evaluation& ev) {
+  const State& x = ws.conform(x_in, model.layout);
   ++ws.evaluations;
   evaluate_with_alpha_dot(model, env, x, u, t, 0.0, ws, ev);
   if (!model.aero.uses_alpha_dot) return;
@@ -115,11 +119,22 @@ void evaluate(const AircraftModel& model, const Environment& env, const State& x
   evaluate_with_alpha_dot(model, env, x, u, t, alpha_dot, ws, ev);
 }
 
-void derivatives(const AircraftModel& model, const Environment& env, const State& x,
+void Evaluation::size_for(const AircraftModel& model) {
+  const std::size_t ne = model.engines.size();
+  for (auto* v : {&engine_thrust_n, &fuel_flow_kgps, &engine_rpm, &engine_power_w, &prop_efficiency, &engine_level})
+    v->resize(ne);
+  tank_rate_kgps.resize(model.tanks.size());
+  gear.normal.resize(model.gear.size());
+  gear.compression.resize(model.gear.size());
+}
+
+void derivatives(const AircraftModel& model, const Environment& env, const State& x_in,
                  const Controls& u, double t, Workspace& ws, StateDerivative& xdot) {
-  Evaluation ev;
+  const State& x = ws.conform(x_in, model.layout);
+  Evaluation& ev = ws.ev;
   evaluate(model, env, x, u, t, ws, ev);
-  xdot.x.fill(0.0);
+  xdot.x.resize(x.x.size());
+  std::fill(xdot.x.begin() + State::kRigid, xdot.x.end(), 0.0);
   xdot.r_I() = x.v_IB_I();
   xdot.v_IB_I() = ev.a_IB_I;
   // q-dot = 1/2 q (x) (0, w), Hamilton product, scalar first.

@@ -1,6 +1,6 @@
-// Engine sub-states (layout in fdmkit/dynamics/propulsion.hpp): settled to the commands at the
+// Engine states (layout in fdmkit/dynamics/propulsion.hpp): settled to the commands at the
 // state's flight condition (trim, linearisation, the start of a run), and their rates inside
-// derivatives(). The failure slots have no rate: a latched failure is held.
+// derivatives(). The failure latches are discrete: held between steps.
 #include "fdmkit/dynamics/engine_state.hpp"
 
 #include "fdmkit/dynamics/mass_state.hpp"
@@ -26,14 +26,20 @@ void settle_engines(const AircraftModel& model, const Environment& env, double t
                     const Controls& commands, State& x) {
   if (model.engines.empty()) return;
   // The flight condition (air data, the levers after any control law and actuators) of the state.
+  bool any = false;
+  for (int o : model.layout.engine) any |= o >= 0;
+  if (!any) return;  // memoryless engines: nothing to settle
   Workspace ws;
   Evaluation ev;
   evaluate(model, env, x, commands, t, ws, ev);
   EngineCondition c = condition_of(ev);
   for (std::size_t i = 0; i < model.engines.size(); ++i) {
     const int k = static_cast<int>(i);
+    double* sub = engine_substate(model, x, k);
+    if (!sub) continue;
     c.has_fuel = engine_has_fuel(model, x, k);
-    settle_engine(model.engines[i], engine_substate(x, k), c);
+    set_latches(c, model, x, k);
+    settle_engine(model.engines[i], sub, c);
   }
 }
 
@@ -44,10 +50,12 @@ void engine_rates(const AircraftModel& model, const State& x, const Controls& co
   for (std::size_t i = 0; i < model.engines.size(); ++i) {
     const Engine& e = model.engines[i];
     const int k = static_cast<int>(i);
+    if (model.layout.engine[i] < 0) continue;
     c.has_fuel = engine_has_fuel(model, x, k);
+    set_latches(c, model, x, k);
     switch (e.type) {
-      case EngineType::Turbofan: turbofan_rates(e, engine_substate(x, k), c, engine_substate(xdot, k)); break;
-      case EngineType::PistonPropeller: piston_rates(e, engine_substate(x, k), c, engine_substate(xdot, k)); break;
+      case EngineType::Turbofan: turbofan_rates(e, engine_substate(model, x, k), c, engine_substate(model, xdot, k)); break;
+      case EngineType::PistonPropeller: piston_rates(e, engine_substate(model, x, k), c, engine_substate(model, xdot, k)); break;
       case EngineType::Simple:
       case EngineType::ElectricPropeller: break;
     }

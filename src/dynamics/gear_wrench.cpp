@@ -37,12 +37,12 @@ void gear_wrench(const AircraftModel& model, const Vec3& cg_B, const Mat3& R_NB,
                  const Vec3& v_EB_N, const Vec3& w_EB_B, const Controls& u, GearOutput& out) {
   out.f_B.setZero();
   out.m_B.setZero();
-  out.normal.fill(0.0);
-  out.compression.fill(0.0);
+  out.normal.assign(model.gear.size(), 0.0);  // no allocation once sized (the step's workspace)
+  out.compression.assign(model.gear.size(), 0.0);
   out.on_ground = 0;
   const bool gear_down = u[Control::Gear] >= 1.0 - 1e-9;
   const Mat3 R_BN = R_NB.transpose();
-  const std::size_t n = std::min<std::size_t>(model.gear.size(), kMaxGear);
+  const std::size_t n = model.gear.size();
   for (std::size_t i = 0; i < n; ++i) {
     const GearContact& g = model.gear[i];
     if (g.retractable && !gear_down) continue;

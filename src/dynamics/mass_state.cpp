@@ -16,7 +16,11 @@ namespace {
 // |c|^2 E - c c^T: the parallel-axis tensor of a unit mass at c.
 Mat3 parallel_axis(const Vec3& c) { return c.squaredNorm() * Mat3::Identity() - c * c.transpose(); }
 
-double fuel_in(const State& x, std::size_t tank) { return std::max(x.x[State::kTank + tank], 0.0); }
+// Fuel in tank i of the state (layout.tank + i), kg.
+double fuel_of(const AircraftModel& model, const State& x, std::size_t tank) {
+  return x.x[static_cast<std::size_t>(model.layout.tank) + tank];
+}
+double fuel_in(const AircraftModel& model, const State& x, std::size_t tank) { return std::max(fuel_of(model, x, tank), 0.0); }
 
 MassProperties finish(double m, const Vec3& first_moment, const Mat3& inertia_O) {
   MassProperties mp;
@@ -39,7 +43,7 @@ MassProperties mass_properties(const AircraftModel& model, const State& x) {
   bool changed = false;
   for (std::size_t i = 0; i < model.tanks.size(); ++i) {
     const FuelTank& t = model.tanks[i];
-    const double d = fuel_in(x, i) - t.initial;
+    const double d = fuel_in(model, x, i) - t.initial;
     if (d == 0.0) continue;
     changed = true;
     dm += d;
@@ -51,7 +55,7 @@ MassProperties mass_properties(const AircraftModel& model, const State& x) {
   return finish(m0.mass + dm, m0.mass * m0.cg_B + dS, I_O);
 }
 
-MassProperties loaded_mass_properties(const AircraftModel& model, const TankArray& fuel_kg) {
+MassProperties loaded_mass_properties(const AircraftModel& model, const std::vector<double>& fuel_kg) {
   const MassProperties& e = model.empty_mass;
   double m = e.mass;
   Vec3 S = e.mass * e.cg_B;
@@ -70,7 +74,7 @@ MassProperties loaded_mass_properties(const AircraftModel& model, const TankArra
   return finish(m, S, I_O);
 }
 
-Mat3 inertia_rate(const AircraftModel& model, const MassProperties& mp, const TankArray& rate) {
+Mat3 inertia_rate(const AircraftModel& model, const MassProperties& mp, const double* rate) {
   // I = I_O - Q / m with Q = |S|^2 E - S S^T; differentiate each piece.
   double m_dot = 0.0;
   Vec3 S_dot = Vec3::Zero();
@@ -89,17 +93,15 @@ Mat3 inertia_rate(const AircraftModel& model, const MassProperties& mp, const Ta
   return I_O_dot - Q_dot / m + Q * (m_dot / (m * m));
 }
 
-TankArray tank_drain_rates(const AircraftModel& model, const State& x, const double* flow) {
-  TankArray rate{};
-  const std::size_t n_engines = std::min<std::size_t>(model.engines.size(), State::kMaxEngines);
-  for (std::size_t e = 0; e < n_engines; ++e) {
+void tank_drain_rates(const AircraftModel& model, const State& x, const double* flow, double* rate) {
+  for (std::size_t i = 0; i < model.tanks.size(); ++i) rate[i] = 0.0;
+  for (std::size_t e = 0; e < model.engines.size(); ++e) {
     if (!(flow[e] > 0.0)) continue;
-    const std::uint32_t bit = 1u << e;
     int best = INT_MAX;
     double capacity = 0.0;  // of the tanks at the best priority that still hold fuel
     for (std::size_t i = 0; i < model.tanks.size(); ++i) {
       const FuelTank& t = model.tanks[i];
-      if (!(t.feeds & bit) || !(x.x[State::kTank + i] > 0.0)) continue;
+      if (!t.feeds[e] || !(fuel_of(model, x, i) > 0.0)) continue;
       if (t.priority < best) {
         best = t.priority;
         capacity = t.capacity;
@@ -110,48 +112,47 @@ TankArray tank_drain_rates(const AircraftModel& model, const State& x, const dou
     if (!(capacity > 0.0)) continue;  // every feeding tank is empty: nothing to draw
     for (std::size_t i = 0; i < model.tanks.size(); ++i) {
       const FuelTank& t = model.tanks[i];
-      if ((t.feeds & bit) && t.priority == best && x.x[State::kTank + i] > 0.0)
+      if (t.feeds[e] && t.priority == best && fuel_of(model, x, i) > 0.0)
         rate[i] -= flow[e] * (t.capacity / capacity);
     }
   }
-  return rate;
 }
 
 bool engine_has_fuel(const AircraftModel& model, const State& x, int engine) {
-  if (engine < 0 || engine >= State::kMaxEngines) return true;
-  const std::uint32_t bit = 1u << engine;
+  if (engine < 0 || engine >= static_cast<int>(model.engines.size())) return true;
   bool fed = false;
   for (std::size_t i = 0; i < model.tanks.size(); ++i) {
-    if (!(model.tanks[i].feeds & bit)) continue;
+    if (!model.tanks[i].feeds[static_cast<std::size_t>(engine)]) continue;
     fed = true;
-    if (x.x[State::kTank + i] > 0.0) return true;
+    if (fuel_of(model, x, i) > 0.0) return true;
   }
   return !fed;
 }
 
 void initialize_fuel(const AircraftModel& model, State& x) {
-  for (std::size_t i = 0; i < static_cast<std::size_t>(State::kMaxTanks); ++i)
-    x.x[State::kTank + i] = i < model.tanks.size() ? model.tanks[i].initial : 0.0;
+  for (std::size_t i = 0; i < model.tanks.size(); ++i)
+    x.x[static_cast<std::size_t>(model.layout.tank) + i] = model.tanks[i].initial;
 }
 
 void fuel_rates(const AircraftModel& model, const State& x, const Evaluation& ev,
                 StateDerivative& xdot) {
   if (model.tanks.empty()) return;
-  const TankArray rate = tank_drain_rates(model, x, ev.fuel_flow_kgps.data());
-  for (std::size_t i = 0; i < model.tanks.size(); ++i) xdot.x[State::kTank + i] = rate[i];
+  for (std::size_t i = 0; i < model.tanks.size(); ++i)
+    xdot.x[static_cast<std::size_t>(model.layout.tank) + i] = ev.tank_rate_kgps[i];
 }
 
 void clamp_fuel(const AircraftModel& model, const State& before, State& x) {
   for (std::size_t i = 0; i < model.tanks.size(); ++i) {
-    double& f = x.x[State::kTank + i];
+    const std::size_t k = static_cast<std::size_t>(model.layout.tank) + i;
+    double& f = x.x[k];
     if (f < 0.0) f = 0.0;  // comparisons keep a NaN (the step's non-finite check reports it)
-    if (f > before.x[State::kTank + i]) f = std::max(before.x[State::kTank + i], 0.0);
+    if (f > before.x[k]) f = std::max(before.x[k], 0.0);
   }
 }
 
-double total_fuel(const State& x) {
+double total_fuel(const AircraftModel& model, const State& x) {
   double sum = 0.0;
-  for (int i = 0; i < State::kMaxTanks; ++i) sum += x.x[State::kTank + i];
+  for (std::size_t i = 0; i < model.tanks.size(); ++i) sum += fuel_of(model, x, i);
   return sum;
 }
 

@@ -22,8 +22,8 @@ double pitch_of(const Engine& e, const double* sub) {
 double engine_torque(const Engine& e, double omega, const EngineCondition& c, const double* sub, double& power,
                      std::uint64_t& clamped) {
   power = 0.0;
-  if (engine_failed(sub) || !c.has_fuel) return 0.0;
-  power = piston_power(e, omega, c.rho, c.alt, std::clamp(effective_throttle(sub, c.throttle), 0.0, 1.0), clamped);
+  if (engine_failed(c) || !c.has_fuel) return 0.0;
+  power = piston_power(e, omega, c.rho, c.alt, std::clamp(effective_throttle(c), 0.0, 1.0), clamped);
   return power / std::max(omega, e.piston.torque_speed_floor);
 }
 

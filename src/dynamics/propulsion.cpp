@@ -46,25 +46,25 @@ const char* engine_failure_name(EngineFailure f) {
   return "none";
 }
 
-double effective_throttle(const double* sub, double throttle) {
-  return sub[kEngineFailure] > 0.5 ? sub[kEngineHeld] : throttle;
+double effective_throttle(const EngineCondition& c) {
+  return c.failure >= static_cast<int>(EngineFailure::StuckThrottle) ? c.held_throttle : c.throttle;
 }
 
-bool engine_failed(const double* sub) { return sub[kEngineFailure] > 1.5; }
+bool engine_failed(const EngineCondition& c) { return c.failure >= static_cast<int>(EngineFailure::Flameout); }
 
 EnginePoint engine_point(const Engine& e, const double* sub, const EngineCondition& c, std::uint64_t& clamped) {
   EnginePoint out;
-  const bool off = engine_failed(sub) || !c.has_fuel;
+  const bool off = engine_failed(c) || !c.has_fuel;
   switch (e.type) {
     case EngineType::Simple: {
       if (off) break;
-      out.thrust = effective_throttle(sub, c.throttle) * e.max_thrust;
+      out.thrust = effective_throttle(c) * e.max_thrust;
       out.fuel_flow = e.tsfc * std::max(out.thrust, 0.0);
       break;
     }
     case EngineType::ElectricPropeller: {
       if (off) break;
-      const auto op = electric_propeller(e.prop, c.rho, c.tas, effective_throttle(sub, c.throttle));
+      const auto op = electric_propeller(e.prop, c.rho, c.tas, effective_throttle(c));
       out.thrust = op.thrust;
       out.reaction_torque = e.prop.torque_sign * op.torque;
       out.rotor_speed = op.omega;
@@ -87,6 +87,7 @@ void settle_engine(const Engine& e, double* sub, const EngineCondition& c) {
 
 void thrust_wrench(const AircraftModel& model, const State& x, const Controls& u, Workspace& ws, Evaluation& ev) {
   constexpr double kRadpsToRpm = 60.0 / (2.0 * std::numbers::pi);
+  if (ev.engine_thrust_n.size() != model.engines.size()) ev.size_for(model);  // called on its own
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   const Vec3& cg = cg_of(model, ev);
   const Vec3 w = x.w_IB_B();
@@ -101,7 +102,9 @@ void thrust_wrench(const AircraftModel& model, const State& x, const Controls& u
     const Engine& e = model.engines[i];
     const int k = static_cast<int>(i);
     c.has_fuel = engine_has_fuel(model, x, k);
-    const EnginePoint p = engine_point(e, engine_substate(x, k), c, ws.clamped_lookups);
+    set_latches(c, model, x, k);
+    const double* sub = engine_substate(model, x, k);
+    const EnginePoint p = engine_point(e, sub, c, ws.clamped_lookups);
     const Vec3 f = p.thrust * e.axis_B;
     force += f;
     moment += (e.position_B - cg).cross(f) + p.reaction_torque * e.axis_B;
@@ -112,7 +115,7 @@ void thrust_wrench(const AircraftModel& model, const State& x, const Controls& u
     ev.engine_rpm[i] = p.rotor_speed * kRadpsToRpm;
     ev.engine_power_w[i] = p.shaft_power;
     ev.prop_efficiency[i] = p.efficiency;
-    ev.engine_level[i] = e.type == EngineType::Turbofan ? engine_substate(x, k)[kEngineLevel] : 0.0;
+    ev.engine_level[i] = e.type == EngineType::Turbofan ? sub[kEngineLevel] : 0.0;
   }
   ev.f_thrust_B = force;
   ev.m_thrust_B = moment;
@@ -130,7 +133,7 @@ SteadyThrust steady_thrust(const AircraftModel& model, double rho, double tas, d
   c.reverser = u[Control::Reverser];
   std::uint64_t clamped = 0;
   for (const Engine& e : model.engines) {
-    double sub[kEngineSubStates] = {0.0, 0.0, 0.0, 0.0};
+    double sub[kEngineSubStates] = {0.0, 0.0};
     settle_engine(e, sub, c);
     const EnginePoint p = engine_point(e, sub, c, clamped);
     out.thrust_x += p.thrust * e.axis_B.x();

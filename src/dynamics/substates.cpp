@@ -7,7 +7,10 @@
 
 namespace fdmkit {
 
-void initialize_substates(const AircraftModel& model, State& x) { initialize_fuel(model, x); }
+void initialize_substates(const AircraftModel& model, State& x) {
+  x.conform(model.layout);
+  initialize_fuel(model, x);
+}
 
 void settle_substates(const AircraftModel& model, const Environment& env, double t,
                       const Controls& commands, State& x) {

@@ -12,8 +12,8 @@ namespace {
 
 // The level the spool heads for: the throttle while the engine runs, -1 (shut down) otherwise.
 double commanded_level(const Engine& e, const double* sub, const EngineCondition& c) {
-  if (engine_failed(sub) || !c.has_fuel) return -1.0;
-  return std::clamp(effective_throttle(sub, c.throttle), 0.0, e.jet.max_level());
+  if (engine_failed(c) || !c.has_fuel) return -1.0;
+  return std::clamp(effective_throttle(c), 0.0, e.jet.max_level());
 }
 
 // Width of the band in which the reverser slows to its target (a smooth end of travel).
@@ -41,7 +41,7 @@ EnginePoint turbofan_point(const Engine& e, const double* sub, const EngineCondi
   const double r = j.reverser_deploy_time > 0.0 ? std::clamp(sub[kEngineAux], 0.0, 1.0) : 0.0;
   out.thrust = forward * (1.0 - r * (1.0 + j.reverse_fraction));
   // Fuel burns for the gross (forward) thrust while the engine runs.
-  if (!engine_failed(sub) && c.has_fuel && p > 0.0 - 1e-12) {
+  if (!engine_failed(c) && c.has_fuel && p > 0.0 - 1e-12) {
     const Table& t = (p > 1.0 && j.afterburner_tsfc.dims() > 0) ? j.afterburner_tsfc : j.tsfc;
     const double tsfc = t.dims() == 2 ? t.lookup(x, cl) : t.values()[0];
     out.fuel_flow = tsfc * std::max(forward, 0.0);

@@ -144,14 +144,10 @@ AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& f
   if (auto aero = root.section("aero")) parse_aero(*aero, model->mass, model->reference, model->aero);
 
   for (auto& e : root.sections("engine")) {
-    if (model->engines.size() == static_cast<std::size_t>(State::kMaxEngines))
-      e.fail("type", "too many [[engine]] sections: at most " + std::to_string(State::kMaxEngines));
     model->engines.push_back(parse_engine(e));
   }
   auto gear_sections = root.sections("gear");
   for (auto& g : gear_sections) {
-    if (model->gear.size() == static_cast<std::size_t>(kMaxGear))
-      g.fail("name", "too many [[gear]] contact points: at most " + std::to_string(kMaxGear));
     GearContact c = parse_gear(g);
     for (const auto& other : model->gear)
       if (other.name == c.name) g.fail("name", "duplicate gear name '" + c.name + "'");
@@ -162,6 +158,7 @@ AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& f
 
   parse_controls(root.section("controls"), *model);
   root.reject_unknown();
+  assign_state_layout(*model);
   return model;
 }
 

@@ -304,10 +304,7 @@ AircraftModelPtr compile_daveml_aircraft(const toml::table& table, const std::st
     if (mode != "per_step" && mode != "continuous")
       sec->fail("evaluation", "expected \"continuous\" (the default) or \"per_step\" (sampled once per step and held)");
     sec->reject_unknown();
-    int commands = 0;
-    for (const auto& o : r.block.outputs) commands += o.target == DaveTarget::Control ? 1 : 0;
-    // Held commands sit just below the turbulence slots, clear of sub-states allocated from 13 up.
-    if (mode == "per_step") dm->held_state_index = State::kTurbulence - commands;
+    dm->sampled_law = mode == "per_step";  // its outputs are held in the discrete state
     dm->control = std::move(r.block);
   }
   dv->reject_unknown();
@@ -329,6 +326,7 @@ AircraftModelPtr compile_daveml_aircraft(const toml::table& table, const std::st
   AircraftModelPtr native = compile_aircraft(base, file);
   auto model = std::make_shared<AircraftModel>(*native);
   model->daveml = std::move(dm);
+  assign_state_layout(*model);
   return model;
 }
 
@@ -430,19 +428,14 @@ AircraftModelPtr apply_daveml_scenario(TomlSection& section, const AircraftModel
     sec->reject_unknown();
   };
   modify("control", dm->control, true);
-  // A continuous law's scheduled commands are held in the state between steps (see DaveMLModel).
-  if (dm->control && !dm->control->schedules.empty() && dm->held_state_index < 0) {
-    const int n = static_cast<int>(dm->control->schedules.size());
-    if (n > State::kTurbulence - State::kNativeSubEnd)
-      section.fail("control", "the control block has " + std::to_string(n) + " scheduled inputs (a cross_track counts as one); at most " +
-                                  std::to_string(State::kTurbulence - State::kNativeSubEnd) + " fit in the state");
-    dm->held_commands_index = State::kTurbulence - n;
-  }
+  // A continuous law's scheduled commands are held in the discrete state between steps
+  // (assign_state_layout gives them their offsets).
   modify("aero", dm->aero, false);
   modify("propulsion", dm->propulsion, false);
   section.reject_unknown();
   auto m = std::make_shared<AircraftModel>(*model);
   m->daveml = std::move(dm);
+  assign_state_layout(*m);
   return m;
 }
 

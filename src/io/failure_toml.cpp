@@ -37,10 +37,13 @@ EngineFailureSpec parse_failure(TomlSection& sec, const AircraftModel& m) {
     if (!(f.time >= 0.0)) sec.fail(sec.quantity_key("at_time", Dim::Time), "expected a time >= 0");
   } else {
     f.channel_name = sec.require_string("when");
-    const auto& channels = all_channels();
-    for (std::size_t i = 0; i < channels.size(); ++i)
-      if (channels[i].name == f.channel_name) f.channel = static_cast<int>(i);
-    if (f.channel < 0) sec.fail("when", "unknown output channel '" + f.channel_name + "' (docs/scenario-format.md lists them)");
+    bool found = false;
+    for (const Channel& c : model_channels(m))
+      if (c.name == f.channel_name) {
+        f.channel = c;
+        found = true;
+      }
+    if (!found) sec.fail("when", "unknown output channel '" + f.channel_name + "' for this aircraft (docs/scenario-format.md lists them)");
     const bool above = sec.has("above"), below = sec.has("below");
     if (above == below) sec.fail("above", "a 'when' trigger needs exactly one of above = <value> or below = <value>");
     f.trigger = above ? FailureTrigger::Above : FailureTrigger::Below;

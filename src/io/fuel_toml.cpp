@@ -64,11 +64,11 @@ PointMass parse_point_mass(TomlSection& sec) {
   return p;
 }
 
-// The engines named in `feeds` (default: all) as a bit mask.
-std::uint32_t parse_feeds(TomlSection& sec, const std::vector<Engine>& engines) {
+// The engines named in `feeds` (default: all), one flag per engine.
+std::vector<bool> parse_feeds(TomlSection& sec, const std::vector<Engine>& engines) {
   const auto names = sec.strings("feeds");
-  if (!names) return engines.size() >= 32 ? ~0u : (1u << engines.size()) - 1u;
-  std::uint32_t mask = 0;
+  if (!names) return std::vector<bool>(engines.size(), true);
+  std::vector<bool> mask(engines.size(), false);
   for (const std::string& n : *names) {
     int found = -1, count = 0;
     for (std::size_t e = 0; e < engines.size(); ++e)
@@ -84,7 +84,7 @@ std::uint32_t parse_feeds(TomlSection& sec, const std::vector<Engine>& engines) 
     }
     if (count > 1) sec.fail("feeds", "the engine name '" + n + "' is shared by " + std::to_string(count) +
                                          " [[engine]] sections: give each engine its own name");
-    mask |= 1u << found;
+    mask[static_cast<std::size_t>(found)] = true;
   }
   return mask;
 }
@@ -193,15 +193,13 @@ void parse_fuel_and_payload(TomlSection& root, AircraftModel& model) {
     model.point_masses.push_back(std::move(p));
   }
   for (auto& sec : root.sections("tank")) {
-    if (model.tanks.size() == static_cast<std::size_t>(kMaxTanks))
-      sec.fail("name", "too many [[tank]] sections: at most " + std::to_string(kMaxTanks));
     FuelTank t = parse_tank(sec, model.engines);
     for (const auto& other : model.tanks)
       if (other.name == t.name) sec.fail("name", "duplicate tank name '" + t.name + "'");
     model.tanks.push_back(std::move(t));
   }
   if (model.tanks.empty() && model.point_masses.empty()) return;  // [mass] is the whole aircraft
-  TankArray fuel{};
+  std::vector<double> fuel(model.tanks.size());
   for (std::size_t i = 0; i < model.tanks.size(); ++i) fuel[i] = model.tanks[i].initial;
   model.mass = loaded_mass_properties(model, fuel);
   validate_mass_properties(model.mass, root.file(), root.line());

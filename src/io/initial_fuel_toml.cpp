@@ -22,7 +22,7 @@ AircraftModelPtr apply_initial_fuel(TomlSection& sec, const AircraftModelPtr& mo
                     "the aircraft's tanks: " + names);
   }
   sec.reject_unknown();
-  TankArray fuel{};
+  std::vector<double> fuel(copy->tanks.size());
   for (std::size_t i = 0; i < copy->tanks.size(); ++i) fuel[i] = copy->tanks[i].initial;
   copy->mass = loaded_mass_properties(*copy, fuel);
   validate_mass_properties(copy->mass, sec.file(), sec.line());

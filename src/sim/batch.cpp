@@ -75,9 +75,16 @@ BatchResult simulate_batch(const AircraftModelPtr& model, const Environment& env
   if (!(o.turbulence_streams.empty() || o.turbulence_streams.size() == n))
     throw ModelError("", 0, "turbulence_streams", "expected none or one per run (" + std::to_string(n) + ")");
 
+  for (std::size_t i = 0; i < n; ++i)
+    if (!initial_states[i].conforms(model->layout))
+      throw ModelError("", 0, "initial_states", "state " + std::to_string(i) + " has " +
+                                                    std::to_string(initial_states[i].x.size()) + " continuous and " +
+                                                    std::to_string(initial_states[i].d.size()) + " discrete values; this aircraft's layout has " +
+                                                    std::to_string(model->layout.continuous) + " and " +
+                                                    std::to_string(model->layout.discrete));
   BatchResult r;
-  const std::vector<const Channel*> channels = resolve_channels(o.channels, "");
-  for (const Channel* c : channels) r.channels.emplace_back(c->name);
+  const std::vector<Channel> channels = resolve_channels(*model, o.channels, "");
+  for (const Channel& c : channels) r.channels.emplace_back(c.name);
   const std::size_t nc = channels.size();
   r.runs = n;
   r.samples = static_cast<std::size_t>(steps / o.record_every) + 1;
@@ -181,7 +188,7 @@ void SimulationBatch::step(int k) {
   });
 }
 
-void SimulationBatch::sample(const std::vector<const Channel*>& channels, double* out) const {
+void SimulationBatch::sample(const std::vector<Channel>& channels, double* out) const {
   for (std::size_t i = 0; i < sims_.size(); ++i)
     sample_channels(channels, sims_[i], origins_[i], out + i * channels.size());
 }

@@ -16,21 +16,21 @@ std::string sidecar_path(const std::string& csv_path) {
 
 CsvRecorder::CsvRecorder(const OutputSpec& spec, const std::string& scenario_file, const Simulation& sim,
                          const std::optional<SensorSpec>& sensors)
-    : channels_(resolve_channels(spec.columns, scenario_file)),
+    : channels_(resolve_channels(sim.model(), spec.columns, scenario_file)),
       path_(spec.file),
       out_dt_(spec.rate_hz > 0.0 ? 1.0 / spec.rate_hz : 0.0) {
   const std::filesystem::path p(spec.file);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
   csv_.open(spec.file);
   if (!csv_) throw RunError("cannot write the output file '" + spec.file + "'");
-  for (std::size_t i = 0; i < channels_.size(); ++i) csv_ << (i ? "," : "") << channels_[i]->name;
+  for (std::size_t i = 0; i < channels_.size(); ++i) csv_ << (i ? "," : "") << channels_[i].name;
   if (sensors) {
     sensors_.emplace(*sensors);
     for (const auto name : SensorSuite::column_names()) csv_ << "," << name;
   }
   csv_ << "\n";
   const EarthModel& earth = sim.environment().earth;
-  const Evaluation ev0 = sim.evaluate_now();
+  const Evaluation& ev0 = sim.evaluation_now();
   if (earth.shape == EarthShape::Flat) {
     r_E0_ = sim.state().r_I();
     R_NE0_.setIdentity();
@@ -48,11 +48,11 @@ void CsvRecorder::record(const Simulation& sim) {
     if (t + eps < static_cast<double>(next_row_) * out_dt_) return;
     while (static_cast<double>(next_row_) * out_dt_ <= t + eps) ++next_row_;
   }
-  const Evaluation ev = sim.evaluate_now();
+  const Evaluation& ev = sim.evaluation_now();
   const Controls u = sim.controls();
-  const OutputContext ctx{sim.state(), ev, u, t, sim.environment().earth, r_E0_, R_NE0_};
+  const OutputContext ctx{sim.model(), sim.state(), ev, u, t, sim.environment().earth, r_E0_, R_NE0_};
   for (std::size_t i = 0; i < channels_.size(); ++i)
-    csv_ << (i ? "," : "") << fmt::format("{:.12g}", channels_[i]->fn(ctx));
+    csv_ << (i ? "," : "") << fmt::format("{:.12g}", channels_[i].value(ctx));
   if (sensors_) {
     double v[SensorSuite::kColumns];
     sensors_->sample(sim.environment().earth, sim.state(), ev, t, v);

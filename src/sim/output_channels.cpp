@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "fdmkit/dynamics/mass_state.hpp"
+#include "fdmkit/dynamics/propulsion.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/math/units.hpp"
 
@@ -10,6 +13,13 @@ namespace fdmkit {
 namespace {
 
 using units::kRadToDeg;
+
+// A channel of every model: a plain function of the context.
+struct Fixed {
+  std::string_view name;
+  std::string_view description;
+  ChannelFn fn;
+};
 
 Vec3 position_E(const OutputContext& c) {
   if (c.earth.shape == EarthShape::Flat) return c.x.r_I();
@@ -23,45 +33,28 @@ EulerAngles euler_N(const OutputContext& c) {
   return euler_from_rotation(c.ev.R_IN.transpose() * c.ev.R_IB);
 }
 Vec3 v_EB_B(const OutputContext& c) { return c.ev.R_IB.transpose() * (c.ev.R_IN * c.ev.v_EB_N); }
-template <int I>
-double gear_normal(const OutputContext& c) { return c.ev.gear.normal[I]; }
-template <int I>
-double gear_compression(const OutputContext& c) { return c.ev.gear.compression[I]; }
-template <int I>
-double tank_fuel(const OutputContext& c) { return c.x.x[State::kTank + I]; }
-double fuel_total(const OutputContext& c) { return total_fuel(c.x); }
+double fuel_total(const OutputContext& c) { return total_fuel(c.model, c.x); }
 double gear_normal_total(const OutputContext& c) {
   double sum = 0.0;
   for (double n : c.ev.gear.normal) sum += n;
   return sum;
 }
+double turbulence(const OutputContext& c, int k) { return c.x.d[static_cast<std::size_t>(c.model.layout.turbulence + k)]; }
 
-// Engine channels (the first four [[engine]]s, file order).
-template <int I>
-double engine_thrust(const OutputContext& c) { return c.ev.engine_thrust_n[I]; }
-template <int I>
-double engine_rpm(const OutputContext& c) { return c.ev.engine_rpm[I]; }
-template <int I>
-double engine_level(const OutputContext& c) { return c.ev.engine_level[I]; }
-template <int I>
-double engine_fuel_flow(const OutputContext& c) { return c.ev.fuel_flow_kgps[I]; }
-template <int I>
-double engine_power(const OutputContext& c) { return c.ev.engine_power_w[I]; }
-template <int I>
-double engine_efficiency(const OutputContext& c) { return c.ev.prop_efficiency[I]; }
-template <int I>
-double engine_failure(const OutputContext& c) { return c.x.x[State::kEngine + State::kEngineSlots * I + 2]; }
+// Channels of the model's parts, by index (contact point, tank, engine).
+double gear_normal(const OutputContext& c, int i) { return c.ev.gear.normal[static_cast<std::size_t>(i)]; }
+double gear_compression(const OutputContext& c, int i) { return c.ev.gear.compression[static_cast<std::size_t>(i)]; }
+double tank_fuel(const OutputContext& c, int i) { return c.x.x[static_cast<std::size_t>(c.model.layout.tank + i)]; }
+double engine_thrust(const OutputContext& c, int i) { return c.ev.engine_thrust_n[static_cast<std::size_t>(i)]; }
+double engine_rpm(const OutputContext& c, int i) { return c.ev.engine_rpm[static_cast<std::size_t>(i)]; }
+double engine_level(const OutputContext& c, int i) { return c.ev.engine_level[static_cast<std::size_t>(i)]; }
+double engine_fuel_flow(const OutputContext& c, int i) { return c.ev.fuel_flow_kgps[static_cast<std::size_t>(i)]; }
+double engine_power(const OutputContext& c, int i) { return c.ev.engine_power_w[static_cast<std::size_t>(i)]; }
+double engine_efficiency(const OutputContext& c, int i) { return c.ev.prop_efficiency[static_cast<std::size_t>(i)]; }
+double engine_failure(const OutputContext& c, int i) { return engine_latch(c.model, c.x, i)[kLatchFailure]; }
 
-#define FDMKIT_ENGINE_CHANNELS(I, WHICH)                                                                     \
-  {"engine_" #I "_thrust_n", "thrust of the " WHICH " [[engine]] along its axis (negative in reverse)", engine_thrust<I>}, \
-  {"engine_" #I "_rpm", "speed of its rotating parts (propeller, fan), rev/min", engine_rpm<I>},                \
-  {"engine_" #I "_level", "turbofan power level: -1 stopped, 0 idle, 1 military, 2 full afterburner (0 for other kinds)", engine_level<I>}, \
-  {"engine_" #I "_fuel_flow_kgps", "its fuel flow", engine_fuel_flow<I>},                                      \
-  {"engine_" #I "_shaft_power_w", "shaft power of a piston engine", engine_power<I>},                          \
-  {"engine_" #I "_prop_efficiency", "propeller efficiency J C_T / C_P (0 for jets)", engine_efficiency<I>},   \
-  {"engine_" #I "_failure", "latched failure: 0 none, 1 stuck_throttle, 2 flameout, 3 engine_out", engine_failure<I>}
-
-const std::vector<Channel> kChannels = {
+// The channels every model has, in CSV order; the parts' channels go in between these lists.
+const std::vector<Fixed> kHead = {
     {"time_s", "simulation time", [](const OutputContext& c) { return c.t; }},
     {"lat_deg", "geodetic latitude", [](const OutputContext& c) { return c.ev.geodetic.lat * kRadToDeg; }},
     {"lon_deg", "longitude", [](const OutputContext& c) { return c.ev.geodetic.lon * kRadToDeg; }},
@@ -97,12 +90,12 @@ const std::vector<Channel> kChannels = {
     {"wind_north_mps", "wind (air mass velocity relative to Earth), north", [](const OutputContext& c) { return c.ev.wind_N.x(); }},
     {"wind_east_mps", "wind, east", [](const OutputContext& c) { return c.ev.wind_N.y(); }},
     {"wind_down_mps", "wind, down", [](const OutputContext& c) { return c.ev.wind_N.z(); }},
-    {"turb_u_mps", "turbulence velocity of the air mass, body x", [](const OutputContext& c) { return c.x.x[State::kTurbulence]; }},
-    {"turb_v_mps", "turbulence velocity, body y", [](const OutputContext& c) { return c.x.x[State::kTurbulence + 1]; }},
-    {"turb_w_mps", "turbulence velocity, body z", [](const OutputContext& c) { return c.x.x[State::kTurbulence + 2]; }},
-    {"turb_p_radps", "turbulence rotation of the air mass, body x", [](const OutputContext& c) { return c.x.x[State::kTurbulence + 3]; }},
-    {"turb_q_radps", "turbulence rotation, body y", [](const OutputContext& c) { return c.x.x[State::kTurbulence + 4]; }},
-    {"turb_r_radps", "turbulence rotation, body z", [](const OutputContext& c) { return c.x.x[State::kTurbulence + 5]; }},
+    {"turb_u_mps", "turbulence velocity of the air mass, body x", [](const OutputContext& c) { return turbulence(c, 0); }},
+    {"turb_v_mps", "turbulence velocity, body y", [](const OutputContext& c) { return turbulence(c, 1); }},
+    {"turb_w_mps", "turbulence velocity, body z", [](const OutputContext& c) { return turbulence(c, 2); }},
+    {"turb_p_radps", "turbulence rotation of the air mass, body x", [](const OutputContext& c) { return turbulence(c, 3); }},
+    {"turb_q_radps", "turbulence rotation, body y", [](const OutputContext& c) { return turbulence(c, 4); }},
+    {"turb_r_radps", "turbulence rotation, body z", [](const OutputContext& c) { return turbulence(c, 5); }},
     {"fx_aero_n", "aerodynamic force, body x", [](const OutputContext& c) { return c.ev.f_aero_B.x(); }},
     {"fy_aero_n", "aerodynamic force, body y", [](const OutputContext& c) { return c.ev.f_aero_B.y(); }},
     {"fz_aero_n", "aerodynamic force, body z", [](const OutputContext& c) { return c.ev.f_aero_B.z(); }},
@@ -118,31 +111,15 @@ const std::vector<Channel> kChannels = {
     {"weight_on_wheels", "1 when any contact point carries load, else 0", [](const OutputContext& c) { return c.ev.gear.on_ground > 0 ? 1.0 : 0.0; }},
     {"gear_contacts", "number of contact points carrying load", [](const OutputContext& c) { return double(c.ev.gear.on_ground); }},
     {"gear_normal_total_n", "sum of the gear normal forces", gear_normal_total},
-    {"gear_normal_0_n", "normal force of the first [[gear]] contact point", gear_normal<0>},
-    {"gear_normal_1_n", "normal force of the second contact point", gear_normal<1>},
-    {"gear_normal_2_n", "normal force of the third contact point", gear_normal<2>},
-    {"gear_normal_3_n", "normal force of the fourth contact point", gear_normal<3>},
-    {"gear_normal_4_n", "normal force of the fifth contact point", gear_normal<4>},
-    {"gear_normal_5_n", "normal force of the sixth contact point", gear_normal<5>},
-    {"gear_compression_0_m", "compression of the first [[gear]] contact point", gear_compression<0>},
-    {"gear_compression_1_m", "compression of the second contact point", gear_compression<1>},
-    {"gear_compression_2_m", "compression of the third contact point", gear_compression<2>},
-    {"gear_compression_3_m", "compression of the fourth contact point", gear_compression<3>},
-    {"gear_compression_4_m", "compression of the fifth contact point", gear_compression<4>},
-    {"gear_compression_5_m", "compression of the sixth contact point", gear_compression<5>},
+};
+const std::vector<Fixed> kMass = {
     {"mass_kg", "mass of the aircraft (fuel burns)", [](const OutputContext& c) { return c.ev.mass.mass; }},
     {"cg_x_m", "centre of mass from the body reference origin, body x", [](const OutputContext& c) { return c.ev.mass.cg_B.x(); }},
     {"cg_y_m", "centre of mass, body y", [](const OutputContext& c) { return c.ev.mass.cg_B.y(); }},
     {"cg_z_m", "centre of mass, body z", [](const OutputContext& c) { return c.ev.mass.cg_B.z(); }},
     {"fuel_total_kg", "fuel in all tanks", fuel_total},
-    {"fuel_0_kg", "fuel in the first [[tank]]", tank_fuel<0>},
-    {"fuel_1_kg", "fuel in the second tank", tank_fuel<1>},
-    {"fuel_2_kg", "fuel in the third tank", tank_fuel<2>},
-    {"fuel_3_kg", "fuel in the fourth tank", tank_fuel<3>},
-    {"fuel_4_kg", "fuel in the fifth tank", tank_fuel<4>},
-    {"fuel_5_kg", "fuel in the sixth tank", tank_fuel<5>},
-    {"fuel_6_kg", "fuel in the seventh tank", tank_fuel<6>},
-    {"fuel_7_kg", "fuel in the eighth tank", tank_fuel<7>},
+};
+const std::vector<Fixed> kControls = {
     {"cl", "lift coefficient", [](const OutputContext& c) { return c.ev.coefficients[int(Coef::CL)]; }},
     {"cd", "drag coefficient", [](const OutputContext& c) { return c.ev.coefficients[int(Coef::CD)]; }},
     {"elevator_rad", "elevator command (trim input not included)", [](const OutputContext& c) { return c.u[Control::Elevator]; }},
@@ -165,34 +142,84 @@ const std::vector<Channel> kChannels = {
     {"brake_left_frac", "left brake (brake_frac + brake_left_frac, clamped)", [](const OutputContext& c) { return std::clamp(c.u[Control::Brake] + c.u[Control::BrakeLeft], 0.0, 1.0); }},
     {"brake_right_frac", "right brake (brake_frac + brake_right_frac, clamped)", [](const OutputContext& c) { return std::clamp(c.u[Control::Brake] + c.u[Control::BrakeRight], 0.0, 1.0); }},
     {"reverser_frac", "thrust-reverser lever", [](const OutputContext& c) { return c.u[Control::Reverser]; }},
-    FDMKIT_ENGINE_CHANNELS(0, "first"),
-    FDMKIT_ENGINE_CHANNELS(1, "second"),
-    FDMKIT_ENGINE_CHANNELS(2, "third"),
-    FDMKIT_ENGINE_CHANNELS(3, "fourth"),
+};
+const std::vector<Fixed> kTail = {
     {"quat_norm_error", "|q| - 1 of the attitude quaternion", [](const OutputContext& c) { return c.x.q_IB().norm() - 1.0; }},
 };
 
 }  // namespace
 
-const std::vector<Channel>& all_channels() { return kChannels; }
-
-std::vector<const Channel*> resolve_channels(const std::vector<std::string>& names,
-                                             const std::string& file) {
-  std::vector<const Channel*> out;
-  if (names.empty()) {
-    for (const auto& ch : kChannels) out.push_back(&ch);
-    return out;
+std::vector<Channel> model_channels(const AircraftModel& model) {
+  std::vector<Channel> out;
+  auto fixed = [&](const std::vector<Fixed>& rows) {
+    for (const Fixed& f : rows) out.push_back(Channel{std::string(f.name), std::string(f.description), f.fn, nullptr, 0});
+  };
+  auto part = [&](std::string name, std::string description, IndexedFn fn, int i) {
+    out.push_back(Channel{std::move(name), std::move(description), nullptr, fn, i});
+  };
+  fixed(kHead);
+  const int n_gear = static_cast<int>(model.gear.size());
+  for (int i = 0; i < n_gear; ++i)
+    part(fmt::format("gear_normal_{}_n", i), "normal force of [[gear]] '" + model.gear[std::size_t(i)].name + "'", gear_normal, i);
+  for (int i = 0; i < n_gear; ++i)
+    part(fmt::format("gear_compression_{}_m", i), "compression of [[gear]] '" + model.gear[std::size_t(i)].name + "'", gear_compression, i);
+  fixed(kMass);
+  for (int i = 0; i < static_cast<int>(model.tanks.size()); ++i)
+    part(fmt::format("fuel_{}_kg", i), "fuel in [[tank]] '" + model.tanks[std::size_t(i)].name + "'", tank_fuel, i);
+  fixed(kControls);
+  // Per engine, only what applies to its kind.
+  for (int i = 0; i < static_cast<int>(model.engines.size()); ++i) {
+    const Engine& e = model.engines[std::size_t(i)];
+    const std::string p = fmt::format("engine_{}_", i), which = "[[engine]] '" + e.name + "'";
+    const bool jet = e.type == EngineType::Turbofan, piston = e.type == EngineType::PistonPropeller;
+    const bool prop = piston || e.type == EngineType::ElectricPropeller;
+    part(p + "thrust_n", "thrust of " + which + " along its axis (negative in reverse)", engine_thrust, i);
+    if (jet || prop) part(p + "rpm", "speed of its rotating parts (propeller, fan), rev/min", engine_rpm, i);
+    if (jet) part(p + "level", "turbofan power level: -1 stopped, 0 idle, 1 military, 2 full afterburner", engine_level, i);
+    part(p + "fuel_flow_kgps", "its fuel flow", engine_fuel_flow, i);
+    if (piston) part(p + "shaft_power_w", "shaft power the piston engine delivers", engine_power, i);
+    if (prop) part(p + "prop_efficiency", "propeller efficiency J C_T / C_P", engine_efficiency, i);
+    part(p + "failure", "latched failure: 0 none, 1 stuck_throttle, 2 flameout, 3 engine_out", engine_failure, i);
   }
+  fixed(kTail);
+  return out;
+}
+
+bool is_channel_name(std::string_view name) {
+  for (const auto* rows : {&kHead, &kMass, &kControls, &kTail})
+    for (const Fixed& f : *rows)
+      if (f.name == name) return true;
+  // A part's channel: <prefix><index>_<suffix>.
+  static const std::vector<std::pair<std::string_view, std::vector<std::string_view>>> kParts = {
+      {"gear_normal_", {"n"}},
+      {"gear_compression_", {"m"}},
+      {"fuel_", {"kg"}},
+      {"engine_", {"thrust_n", "rpm", "level", "fuel_flow_kgps", "shaft_power_w", "prop_efficiency", "failure"}}};
+  for (const auto& [prefix, suffixes] : kParts) {
+    if (name.substr(0, prefix.size()) != prefix) continue;
+    std::size_t k = prefix.size();
+    const std::size_t digits = k;
+    while (k < name.size() && name[k] >= '0' && name[k] <= '9') ++k;
+    if (k == digits || k >= name.size() || name[k] != '_') continue;
+    for (std::string_view s : suffixes)
+      if (name.substr(k + 1) == s) return true;
+  }
+  return false;
+}
+
+std::vector<Channel> resolve_channels(const AircraftModel& model, const std::vector<std::string>& names,
+                                      const std::string& file) {
+  std::vector<Channel> all = model_channels(model);
+  if (names.empty()) return all;
+  std::vector<Channel> out;
   for (const auto& n : names) {
-    const Channel* found = nullptr;
-    for (const auto& ch : kChannels)
-      if (ch.name == n) found = &ch;
-    if (!found) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const Channel& c) { return c.name == n; });
+    if (it == all.end()) {
       std::string known;
-      for (const auto& ch : kChannels) known += (known.empty() ? "" : ", ") + std::string(ch.name);
-      throw ModelError(file, 0, "output.columns", "unknown column '" + n + "'; known: " + known);
+      for (const auto& ch : all) known += (known.empty() ? "" : ", ") + ch.name;
+      throw ModelError(file, 0, "output.columns", "unknown column '" + n + "' for aircraft '" + model.name + "'; known: " + known);
     }
-    out.push_back(found);
+    out.push_back(*it);
   }
   return out;
 }

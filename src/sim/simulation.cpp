@@ -5,6 +5,7 @@
 #include "fdmkit/dynamics/substates.hpp"
 #include "fdmkit/dynamics/propulsion.hpp"
 #include "fdmkit/env/geodesy.hpp"
+#include "fdmkit/io/error.hpp"
 #include "fdmkit/sim/output_channels.hpp"
 
 #include <algorithm>
@@ -67,12 +68,13 @@ Simulation::Simulation(const Scenario& s)
   // spooled to the first throttle (a scenario that begins in flight begins in equilibrium).
   initialize_substates(*model_, initial_);
   settle_substates(*model_, env_, 0.0, inputs_.at(0.0, base_controls_), initial_);
-  state_ = initial_;
   // The initial state carries the control law's first commands (the t = 0 outputs use them).
-  if (model_->daveml) {
-    daveml_sample_control_law(*model_, env_, inputs_.at(0.0, base_controls_), 0.0, initial_);
-    state_ = initial_;
-  }
+  if (model_->daveml) daveml_sample_control_law(*model_, env_, inputs_.at(0.0, base_controls_), 0.0, scratch_, initial_);
+  state_ = initial_;
+  before_ = initial_;
+  integrator_.prepare(state_);
+  ws_.ev.size_for(*model_);
+  scratch_.scratch.size_for(*model_);
   // The start point, for failure triggers on x_north_m and the like (as the CSV recorder does).
   if (env_.earth.shape == EarthShape::Flat) {
     r_E0_ = state_.r_I();
@@ -86,11 +88,12 @@ Simulation::Simulation(const Scenario& s)
 
 bool Simulation::fail_engine(int engine, EngineFailure kind) {
   if (engine < 0 || engine >= static_cast<int>(model_->engines.size())) return false;
-  double* sub = engine_substate(state_, engine);
-  if (static_cast<int>(kind) <= static_cast<int>(sub[kEngineFailure] + 0.5)) return true;  // already as bad
+  double* latch = engine_latch(*model_, state_, engine);
+  const EngineFailure now = engine_failure_of(*model_, state_, engine);
+  if (static_cast<int>(kind) <= static_cast<int>(now)) return true;  // already as bad
   // A stuck throttle holds the lever where it is now (or where an earlier stuck failure held it).
-  if (sub[kEngineFailure] < 0.5) sub[kEngineHeld] = controls()[Control::Throttle];
-  sub[kEngineFailure] = static_cast<double>(kind);
+  if (now == EngineFailure::None) latch[kLatchHeldThrottle] = controls()[Control::Throttle];
+  latch[kLatchFailure] = static_cast<double>(kind);
   integrator_.reset();  // the state jumped: multistep history no longer applies
   return true;
 }
@@ -100,21 +103,16 @@ void Simulation::check_failures() {
   const double t = time();
   bool need_eval = false;
   for (const auto& f : failures_) need_eval |= f.trigger != FailureTrigger::AtTime;
-  Evaluation ev;
-  Controls u{};
-  if (need_eval) {
-    ev = evaluate_now();
-    u = controls();
-  }
-  const OutputContext ctx{state_, ev, u, t, env_.earth, r_E0_, R_NE0_};
+  const Evaluation& ev = need_eval ? evaluation_now() : scratch_.scratch;
+  const Controls u = need_eval ? controls() : Controls{};
+  const OutputContext ctx{*model_, state_, ev, u, t, env_.earth, r_E0_, R_NE0_};
   for (const auto& f : failures_) {
-    const double* sub = engine_substate(state_, f.engine);
-    if (static_cast<int>(f.kind) <= static_cast<int>(sub[kEngineFailure] + 0.5)) continue;  // latched
+    if (static_cast<int>(f.kind) <= static_cast<int>(engine_failure_of(*model_, state_, f.engine))) continue;  // latched
     bool fire = false;
     switch (f.trigger) {
       case FailureTrigger::AtTime: fire = t + 1e-9 * dt_ >= f.time; break;
-      case FailureTrigger::Above: fire = all_channels()[static_cast<std::size_t>(f.channel)].fn(ctx) > f.value; break;
-      case FailureTrigger::Below: fire = all_channels()[static_cast<std::size_t>(f.channel)].fn(ctx) < f.value; break;
+      case FailureTrigger::Above: fire = f.channel.value(ctx) > f.value; break;
+      case FailureTrigger::Below: fire = f.channel.value(ctx) < f.value; break;
     }
     if (fire) fail_engine(f.engine, f.kind);
   }
@@ -123,10 +121,10 @@ void Simulation::check_failures() {
 void Simulation::advance_turbulence() {
   // Once per step (not per integrator stage), with the current airspeed and height above ground;
   // the filters are exact for any step, and the outputs are held over the step in the state.
-  const Evaluation ev = evaluate_now();
+  const Evaluation& ev = evaluation_now();
   turbulence_->step(turbulence_state_, dt_, ev.air.tas, std::max(ev.geodetic.alt - ground_alt_, 0.0));
   const TurbulenceOutput out = output(turbulence_state_);
-  double* slot = state_.x.data() + State::kTurbulence;
+  double* slot = state_.d.data() + model_->layout.turbulence;
   slot[0] = out.u_mps; slot[1] = out.v_mps; slot[2] = out.w_mps;
   slot[3] = out.p_radps; slot[4] = out.q_radps; slot[5] = out.r_radps;
 }
@@ -137,14 +135,30 @@ void Simulation::set_steady_wind(const Vec3& wind_N) {
   env_.wind = WindField(std::move(spec));
 }
 
+void Simulation::set_state(const State& x) {
+  if (!x.conforms(model_->layout))
+    throw ModelError(model_->source_file, 0, "state",
+                     "expected a state of " + std::to_string(model_->layout.continuous) + " continuous and " +
+                         std::to_string(model_->layout.discrete) + " discrete values (this aircraft's layout), got " +
+                         std::to_string(x.x.size()) + " and " + std::to_string(x.d.size()));
+  state_ = x;
+  integrator_.reset();
+}
+
 SimulationSnapshot Simulation::save() const {
-  SimulationSnapshot s{state_, steps_, std::nullopt};
+  SimulationSnapshot s;
+  s.state = state_;
+  s.steps = steps_;
   if (turbulence_) s.turbulence = turbulence_state_;
   return s;
 }
 
 void Simulation::restore(const SimulationSnapshot& snap) {
-  state_ = snap.state;
+  if (snap.version != SimulationSnapshot::kVersion)
+    throw ModelError(model_->source_file, 0, "snapshot",
+                     "saved with state layout version " + std::to_string(snap.version) + "; this build reads version " +
+                         std::to_string(SimulationSnapshot::kVersion));
+  set_state(snap.state);
   steps_ = snap.steps;
   if (turbulence_ && snap.turbulence) turbulence_state_ = *snap.turbulence;
   integrator_.reset();
@@ -154,7 +168,8 @@ void Simulation::reset() {
   state_ = initial_;
   steps_ = 0;
   integrator_.reset();
-  ws_ = {};
+  ws_.clamped_lookups = 0;
+  ws_.evaluations = 0;
   if (turbulence_) turbulence_state_ = turbulence_->initial_state(turbulence_stream_);
   check_failures();
 }
@@ -166,15 +181,15 @@ StepStatus Simulation::step() {
   auto f = [&](const State& x, double tt, State& xdot) {
     derivatives(model, env_, x, inputs_.at(tt, base_controls_), tt, ws_, xdot);
   };
-  const State before = state_;
+  if (!model.tanks.empty()) before_ = state_;
   integrator_.step(f, state_, t, dt_);
   state_.normalize_attitude();
-  clamp_fuel(model, before, state_);
+  if (!model.tanks.empty()) clamp_fuel(model, before_, state_);
   ++steps_;
   if (!state_.all_finite()) return StepStatus::NonFiniteState;
   // A DAVE-ML control law runs once per step (at the step's start time, so the state logged at
   // that time carries the commands it flies the next step with), held over the step in the state.
-  if (model.daveml) daveml_sample_control_law(model, env_, inputs_.at(time(), base_controls_), time(), state_);
+  if (model.daveml) daveml_sample_control_law(model, env_, inputs_.at(time(), base_controls_), time(), scratch_, state_);
   check_failures();
   if (stop_alt_ > -1e29) {
     const Geodetic g = env_.earth.geodetic(state_.r_I(), time());
@@ -192,11 +207,13 @@ StepStatus Simulation::run(double until_s) {
   return StepStatus::Ok;
 }
 
-Evaluation Simulation::evaluate_now() const {
-  Evaluation ev;
-  Workspace scratch;
-  evaluate(*model_, env_, state_, controls(), time(), scratch, ev);
-  return ev;
+Evaluation Simulation::evaluate_now() const { return evaluation_now(); }
+
+const Evaluation& Simulation::evaluation_now() const {
+  // A fresh count each time: outputs must not depend on how often they were asked for.
+  scratch_.clamped_lookups = 0;
+  evaluate(*model_, env_, state_, controls(), time(), scratch_, scratch_.scratch);
+  return scratch_.scratch;
 }
 
 }  // namespace fdmkit

@@ -58,7 +58,7 @@ void step_command(Simulation& sim, Control c, double value) {
   sim.set_base_controls(u);
 }
 
-double position(const Simulation& sim, Control c) { return sim.state().x[State::kActuator + int(c)]; }
+double position(const Simulation& sim, Control c) { return sim.state().x[std::size_t(sim.model().layout.actuator[int(c)])]; }
 
 // Steps until the time after the input step is at least `after`; returns that time.
 double run_to(Simulation& sim, double after) {
@@ -185,9 +185,9 @@ TEST(Actuators, TrimInputsAddToThePositionAndTheSumIsClamped) {
   set(Control::Elevator, 25.0);      // 33 deg: clamped to 30
   EXPECT_NEAR(settled_surfaces(*m, u)[Control::Elevator], 30.0 * kDegToRad, 1e-15);
   // With dynamics the sum is the actuator's target: settled, the state holds it.
-  State x;
+  State x(m->layout);
   settle_actuators(*m, u, x);
-  EXPECT_NEAR(x.x[State::kActuator + int(Control::Elevator)], 30.0 * kDegToRad, 1e-15);
+  EXPECT_NEAR(x.x[std::size_t(m->layout.actuator[int(Control::Elevator)])], 30.0 * kDegToRad, 1e-15);
   EXPECT_NEAR(surface_positions(*m, x, u)[Control::Elevator], 30.0 * kDegToRad, 1e-15);
   // And the aerodynamics see the sum: Cm = Cm0 + Cm_alpha alpha + Cm_elevator (elevator + trim).
   Scenario s = cruise(m);
@@ -202,8 +202,9 @@ TEST(Actuators, TrimInputsAddToThePositionAndTheSumIsClamped) {
 
 TEST(Actuators, AChannelWithoutDynamicsIsItsCommandAtOnce) {
   const AircraftModelPtr m = aerosonde_with("elevator_trim_limits_deg = [-5.0, 5.0]");
-  State x;  // the slots hold anything: they are not read
-  x.x[State::kActuator + int(Control::Elevator)] = 0.3;
+  // No state of its own: the layout gives it none.
+  EXPECT_EQ(m->layout.actuator[int(Control::Elevator)], -1);
+  State x(m->layout);
   Controls u;
   u[Control::Elevator] = 20.0 * kDegToRad;
   u[Control::Throttle] = 0.7;
@@ -218,10 +219,10 @@ TEST(Actuators, AChannelWithoutDynamicsIsItsCommandAtOnce) {
   u[Control::ElevatorTrim] = -3.0 * kDegToRad;
   EXPECT_NEAR(surface_positions(*m, x, u)[Control::Elevator], 37.0 * kDegToRad, 1e-15);
   EXPECT_EQ(p[Control::Throttle], 0.7);
-  StateDerivative xdot;
-  xdot.x.fill(1.0);
+  StateDerivative xdot(m->layout);
+  std::fill(xdot.x.begin(), xdot.x.end(), 1.0);
   actuator_rates(*m, x, u, xdot);
-  EXPECT_EQ(xdot.x[State::kActuator + int(Control::Elevator)], 0.0);
+  for (double r : xdot.x) EXPECT_EQ(r, 1.0);  // nothing written: no channel of it has dynamics
 }
 
 TEST(Actuators, ParsedSettingsAreInSI) {

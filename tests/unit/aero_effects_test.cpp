@@ -127,12 +127,19 @@ struct Sweep {
     ev.air.qbar = 0.5 * 1.225 * 40.0 * 40.0;
     ev.air.v_AB_B = 40.0 * Vec3(std::cos(alpha), 0.0, std::sin(alpha));
     ev.surfaces[Control::Flap] = flap;
-    State x;
-    StateDerivative xdot;
+    State x(m.layout);
+    StateDerivative xdot(m.layout);
+    if (m.layout.aero_memory < 0) {  // no hysteresis band: the model has no memory state at all
+      ev.aero_memory = 0.0;
+      Workspace ws;
+      aero_wrench(m, ev.air, 0.0, 1.225, 0.0, ev.surfaces, ws, ev);
+      return ev.coefficients[int(Coef::CL)];
+    }
+    const auto k = static_cast<std::size_t>(m.layout.aero_memory);
     for (int i = 0; i < 4000; ++i) {
-      x.x[State::kAeroMemory] = memory;
+      x.x[k] = memory;
       aero_memory_rates(m, x, ev, xdot);
-      memory += 0.5e-3 * xdot.x[State::kAeroMemory];
+      memory += 0.5e-3 * xdot.x[k];
     }
     ev.aero_memory = memory;
     Workspace ws;
@@ -176,6 +183,7 @@ TEST(StallHysteresis, LiftOnTheWayUpAndDownDiffersByTheBand) {
 
 TEST(StallHysteresis, WithoutABandTheMemoryStaysZero) {
   const AircraftModelPtr m = wing("[aero.stall]\nblend_rate_per_rad = 30.0\nalpha0_deg = 15.0\n");
+  EXPECT_EQ(m->layout.aero_memory, -1);  // no band: no memory state in the layout
   Sweep sw{*m};
   sw.cl_at(25.0 * kDegToRad);
   EXPECT_EQ(sw.memory, 0.0);

@@ -72,14 +72,6 @@ position_m = [0.1, 0.0, 0.0]
 feeds = ["motor"]
 )";
 
-// Eight more tanks after kTank's: one too many.
-std::string eight_more_tanks() {
-  std::string s = "feeds = [\"motor\"]";
-  for (int i = 1; i <= 8; ++i)
-    s += "\n[[tank]]\nname = \"t" + std::to_string(i) + "\"\ncapacity_kg = 1.0\nposition_m = [0.0, 0.0, 0.0]";
-  return s;
-}
-
 constexpr const char* kWindCsv =
     "time_s,wind_north_mps,wind_east_mps\n"
     "0,0,0\n"
@@ -101,7 +93,6 @@ struct Case {
 };
 
 const std::vector<Case>& catalogue() {
-  static const std::string kEightMoreTanks = eight_more_tanks();
   static const std::vector<Case> cases = {
       // --- aircraft files ---
       {"missing-key", Base::Aircraft, "mass_kg", nullptr, "mass.mass_kg", "missing required key", At::Line, "[mass]"},
@@ -174,8 +165,6 @@ const std::vector<Case>& catalogue() {
        "expected a capacity > 0"},
       {"tank-initial-above-capacity", Base::AircraftWithTank, "initial_kg", "initial_kg = 2.5", "tank.initial_kg",
        "more fuel than the tank's capacity"},
-      {"tank-too-many", Base::AircraftWithTank, "feeds =", kEightMoreTanks.c_str(), "tank.name",
-       "too many [[tank]] sections: at most 8", At::Line, "name = \"t8\""},
       // --- scenario files ---
       {"unknown-aircraft-path", Base::Scenario, "aircraft =", "aircraft = \"no/such/plane.toml\"", "aircraft",
        "aircraft file not found"},

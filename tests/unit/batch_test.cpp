@@ -20,7 +20,7 @@ const std::string kCruise = std::string(FDMKIT_SOURCE_DIR) + "/scenarios/aeroson
 const std::string kBallistic = std::string(FDMKIT_SOURCE_DIR) + "/scenarios/ballistic_flat.toml";
 
 std::vector<State> perturbed(const Scenario& s, int n) {
-  std::vector<State> x(n, initial_state(s.env.earth, s.initial));
+  std::vector<State> x(n, Simulation(s).state());
   for (int i = 0; i < n; ++i) {
     x[i].x[2] -= 3.0 * i;        // higher (I is NED on a flat Earth)
     x[i].x[3] += 0.4 * i;        // faster north
@@ -53,7 +53,7 @@ TEST(Batch, BitIdenticalToSingleRunsForAnyThreadCount) {
   for (std::size_t k = 1; k < r.size(); ++k)
     for (std::size_t j = 0; j < r[0].data.size(); ++j) ASSERT_TRUE(same_bits(r[k].data[j], r[0].data[j]));
 
-  const auto channels = resolve_channels(o.channels, "");
+  const auto channels = resolve_channels(*s.aircraft, o.channels, "");
   for (int i = 0; i < n; ++i) {
     Simulation sim(s);
     sim.set_state(x0[i]);
@@ -67,13 +67,15 @@ TEST(Batch, BitIdenticalToSingleRunsForAnyThreadCount) {
       for (std::size_t c = 0; c < channels.size(); ++c)
         ASSERT_TRUE(same_bits(row[c], r[0].at(i, t, c))) << "run " << i << " sample " << t << " channel " << c;
     }
-    for (int k = 0; k < State::kSize; ++k) ASSERT_TRUE(same_bits(sim.state().x[k], r[0].final_states[i].x[k]));
+    ASSERT_EQ(sim.state().x.size(), r[0].final_states[i].x.size());
+    for (std::size_t k = 0; k < sim.state().x.size(); ++k) ASSERT_TRUE(same_bits(sim.state().x[k], r[0].final_states[i].x[k]));
+    for (std::size_t k = 0; k < sim.state().d.size(); ++k) ASSERT_TRUE(same_bits(sim.state().d[k], r[0].final_states[i].d[k]));
   }
 }
 
 TEST(Batch, StoppedRunsAreNanAfterTheirLastStep) {
   const Scenario s = load_scenario(kBallistic);
-  std::vector<State> x0(2, initial_state(s.env.earth, s.initial));
+  std::vector<State> x0(2, Simulation(s).state());
   for (int k = 3; k < 6; ++k) x0[1].x[k] *= 0.5;
   BatchOptions o;
   o.stop_below_alt_msl = s.stop_below_alt_msl;
@@ -96,7 +98,7 @@ TEST(Batch, SimulationBatchStepsLikeSingleRuns) {
   b.set_control(Control::Throttle, thr, 1);
   b.step(40);
   b.step(40);
-  const auto channels = resolve_channels({"alt_msl_m", "tas_mps"}, "");
+  const auto channels = resolve_channels(*s.aircraft, {"alt_msl_m", "tas_mps"}, "");
   std::vector<double> got(3 * channels.size());
   b.sample(channels, got.data());
   for (int i = 0; i < 3; ++i) {
@@ -116,7 +118,7 @@ TEST(Batch, SimulationBatchStepsLikeSingleRuns) {
 
 TEST(Batch, RejectsInconsistentSizes) {
   const Scenario s = load_scenario(kCruise);
-  const std::vector<State> x0(3, initial_state(s.env.earth, s.initial));
+  const std::vector<State> x0(3, Simulation(s).state());
   BatchOptions o;
   EXPECT_THROW(simulate_batch(s.aircraft, s.env, x0, {nullptr, {s.base_controls, s.base_controls}}, s.dt, 1, o),
                ModelError);

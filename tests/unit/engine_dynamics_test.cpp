@@ -34,7 +34,7 @@ Scenario jet_scenario(double throttle, const std::string& extra = "") {
   return compile_scenario(t, kData + "turbofan_step.toml", kData);
 }
 
-double level(const Simulation& sim) { return engine_substate(sim.state(), 0)[kEngineLevel]; }
+double level(const Simulation& sim) { return engine_substate(sim.model(), sim.state(), 0)[kEngineLevel]; }
 
 Controls with(const Simulation& sim, Control c, double v) {
   Controls u = sim.base_controls();
@@ -73,7 +73,7 @@ TEST(EngineDynamics, ReverserGivesMinusFractionOfForwardThrustAfterDeployTime) {
   Simulation sim(jet_scenario(0.5));
   sim.set_base_controls(with(sim, Control::Reverser, 1.0));
   sim.run(0.75);  // half the 1.5 s travel: still moving
-  EXPECT_NEAR(engine_substate(sim.state(), 0)[kEngineAux], 0.5, 1e-9);
+  EXPECT_NEAR(engine_substate(sim.model(), sim.state(), 0)[kEngineAux], 0.5, 1e-9);
   sim.run(2.0);  // past the deploy time (the last 1 % slows smoothly: e^-30 left)
   const Evaluation ev = sim.evaluate_now();
   // The aircraft falls (no aerodynamics): between the 0 and 5000 m rows of the tables.
@@ -111,19 +111,19 @@ TEST(EngineFailures, EngineOutAtTimeTakesThePowerAway) {
     } else {
       EXPECT_EQ(ev.engine_power_w[0], 0.0) << "t = " << sim.time();
       EXPECT_EQ(ev.fuel_flow_kgps[0], 0.0);
-      EXPECT_EQ(engine_substate(sim.state(), 0)[kEngineFailure], 3.0);
+      EXPECT_EQ(engine_latch(sim.model(), sim.state(), 0)[kLatchFailure], 3.0);
     }
     ASSERT_EQ(sim.step(), StepStatus::Ok);
   }
   // Reset clears the latch until the trigger fires again (the run reproduces).
   sim.reset();
-  EXPECT_EQ(engine_substate(sim.state(), 0)[kEngineFailure], 0.0);
+  EXPECT_EQ(engine_latch(sim.model(), sim.state(), 0)[kLatchFailure], 0.0);
 }
 
 TEST(EngineFailures, StuckThrottleHoldsTheThrottleItHad) {
   Simulation sim(jet_scenario(0.3, "[[failure]]\nengine_name = \"left\"\nkind = \"stuck_throttle\"\nat_time_s = 1.0\n"));
   sim.run(1.0);
-  EXPECT_NEAR(engine_substate(sim.state(), 0)[kEngineHeld], 0.3, 1e-15);
+  EXPECT_NEAR(engine_latch(sim.model(), sim.state(), 0)[kLatchHeldThrottle], 0.3, 1e-15);
   sim.set_base_controls(with(sim, Control::Throttle, 1.0));
   sim.run(5.0);
   EXPECT_NEAR(level(sim), 0.3, 1e-12);  // settled at 0.3 from the start and held there
@@ -142,9 +142,9 @@ TEST(EngineFailures, ConditionTriggerFiresAtTheFirstStepAfterTheCrossing) {
   const double t_cross = 4.0 * std::log(2.0);
   const auto steps = static_cast<std::int64_t>(std::ceil(t_cross / sim.dt()));
   sim.run((steps - 1) * sim.dt());
-  EXPECT_EQ(engine_substate(sim.state(), 0)[kEngineFailure], 0.0);
+  EXPECT_EQ(engine_latch(sim.model(), sim.state(), 0)[kLatchFailure], 0.0);
   sim.step();
-  EXPECT_EQ(engine_substate(sim.state(), 0)[kEngineFailure], 2.0);
+  EXPECT_EQ(engine_latch(sim.model(), sim.state(), 0)[kLatchFailure], 2.0);
   EXPECT_NEAR(sim.time(), steps * 0.01, 1e-12);
   // After the flameout the spool heads for -1.
   const double p0 = level(sim);

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
@@ -45,16 +46,6 @@ AircraftModelPtr compile_text(const std::string& extra) {
   return compile_aircraft(parse_toml_string(std::string(kBase) + extra, "a.toml"), "a.toml");
 }
 
-// The message of the ModelError compiling kBase + extra throws ("" if none).
-std::string error_of(const std::string& extra) {
-  try {
-    compile_text(extra);
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 constexpr double kUsGal = 3.785411784;  // L
 constexpr double kLbm = 0.45359237;     // kg
 
@@ -89,7 +80,7 @@ position_m = [1.0, 0.0, 0.0]
   // Defaults: full, feeding every engine, priority 0.
   for (const auto& t : m->tanks) {
     EXPECT_EQ(t.initial, t.capacity) << t.name;
-    EXPECT_EQ(t.feeds, 0b11u) << t.name;
+    EXPECT_EQ(t.feeds, std::vector<bool>({true, true})) << t.name;
     EXPECT_EQ(t.priority, 0) << t.name;
   }
   EXPECT_NEAR(m->mass.mass, 700.0 + 100.0 * kLbm + 26.5 * 6.0 * kLbm + 1000.0 / kUsGal * 6.7 * kLbm + 395.0, 1e-9);
@@ -122,9 +113,9 @@ feeds = []
 )");
   EXPECT_DOUBLE_EQ(m->tanks[0].initial, 20.0);
   EXPECT_NEAR(m->tanks[1].initial, 100.0 * kLbm, 1e-12);
-  EXPECT_EQ(m->tanks[0].feeds, 0b01u);
-  EXPECT_EQ(m->tanks[1].feeds, 0b11u);
-  EXPECT_EQ(m->tanks[2].feeds, 0u);
+  EXPECT_EQ(m->tanks[0].feeds, std::vector<bool>({true, false}));
+  EXPECT_EQ(m->tanks[1].feeds, std::vector<bool>({true, true}));
+  EXPECT_EQ(m->tanks[2].feeds, std::vector<bool>({false, false}));
   EXPECT_EQ(m->tanks[0].priority, 2);
   ASSERT_EQ(m->point_masses.size(), 1u);
   EXPECT_NEAR(m->point_masses[0].mass, 170.0 * kLbm, 1e-12);
@@ -174,13 +165,25 @@ TEST(FuelToml, BadTanksAreRejectedNamingTheKey) {
   }
 }
 
-TEST(FuelToml, AtMostEightTanks) {
+TEST(FuelToml, AnyNumberOfTanksEachWithItsOwnState) {
+  // No cap: 20 tanks of 1 + i kg each get 20 fuel states, named after the tanks, in file order.
   std::string tanks;
-  for (int i = 0; i < 8; ++i)
-    tanks += "[[tank]]\nname = \"t" + std::to_string(i) + "\"\ncapacity_kg = 1.0\nposition_m = [0.0, 0.0, 0.0]\n";
-  EXPECT_EQ(compile_text(tanks)->tanks.size(), 8u);
-  const std::string ninth = tanks + "[[tank]]\nname = \"t8\"\ncapacity_kg = 1.0\nposition_m = [0.0, 0.0, 0.0]\n";
-  EXPECT_NE(error_of(ninth).find("too many [[tank]] sections: at most 8"), std::string::npos) << error_of(ninth);
+  double total = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    tanks += "[[tank]]\nname = \"t" + std::to_string(i) + "\"\ncapacity_kg = " + std::to_string(1 + i) +
+             ".0\nposition_m = [0.0, 0.0, 0.0]\n";
+    total += 1.0 + i;
+  }
+  const auto m = compile_text(tanks);
+  ASSERT_EQ(m->tanks.size(), 20u);
+  ASSERT_EQ(m->layout.tanks, 20);
+  const auto& names = m->layout.continuous_names;
+  EXPECT_EQ(names[std::size_t(m->layout.tank)], "fuel_t0_kg");
+  EXPECT_EQ(names[std::size_t(m->layout.tank + 19)], "fuel_t19_kg");
+  State x(m->layout);
+  initialize_fuel(*m, x);
+  EXPECT_DOUBLE_EQ(total_fuel(*m, x), total);  // full tanks by default: the sum of the capacities
+  EXPECT_DOUBLE_EQ(x.x[std::size_t(m->layout.tank + 19)], 20.0);
 }
 
 TEST(FuelToml, ScenarioInitialFuelByTankName) {

@@ -56,6 +56,7 @@ AircraftModel rigid_body() {
     m.limits.lo[c] = -1.0;
     m.limits.hi[c] = 1.0;
   }
+  assign_state_layout(m);  // as every reader does last
   return m;
 }
 

@@ -142,12 +142,25 @@ void expect_hand_mass(const MassProperties& got, const std::vector<Part>& parts,
   EXPECT_TRUE((got.inertia_inv_B * got.inertia_B).isIdentity(1e-12)) << what;
 }
 
+// Offset of the first tank's fuel in kTwin's state (its layout: the rigid body, then the tanks).
+std::size_t twin_tank(int i) {
+  static const int first = compile_text(kTwin)->layout.tank;
+  return static_cast<std::size_t>(first + i);
+}
+
 State with_fuel(double a, double b, double c) {
-  State x;
-  x.x[State::kTank] = a;
-  x.x[State::kTank + 1] = b;
-  x.x[State::kTank + 2] = c;
+  State x(compile_text(kTwin)->layout);
+  x.x[twin_tank(0)] = a;
+  x.x[twin_tank(1)] = b;
+  x.x[twin_tank(2)] = c;
   return x;
+}
+
+// Drain rates of every tank as a vector.
+std::vector<double> drain(const AircraftModel& m, const State& x, const double* flow) {
+  std::vector<double> r(m.tanks.size());
+  tank_drain_rates(m, x, flow, r.data());
+  return r;
 }
 
 TEST(MassState, CgAndInertiaByHandAtFullHalfAndNoFuel) {
@@ -190,8 +203,8 @@ TEST(MassState, HalfFuelFromTheFileAndFromTheScenario) {
   EXPECT_DOUBLE_EQ(full->mass.mass, 1180.0 + 180.0 + centre);  // the shared model is unchanged
   // And a run of that scenario starts with that fuel.
   Simulation sim(sc);
-  EXPECT_DOUBLE_EQ(sim.state().x[State::kTank], 45.0);
-  EXPECT_DOUBLE_EQ(sim.state().x[State::kTank + 2], 0.5 * centre);
+  EXPECT_DOUBLE_EQ(sim.state().x[twin_tank(0)], 45.0);
+  EXPECT_DOUBLE_EQ(sim.state().x[twin_tank(2)], 0.5 * centre);
 }
 
 TEST(MassState, WithoutTanksTheModelsMassIsTheFilesMass) {
@@ -199,7 +212,7 @@ TEST(MassState, WithoutTanksTheModelsMassIsTheFilesMass) {
   EXPECT_TRUE(m->tanks.empty());
   EXPECT_DOUBLE_EQ(m->mass.mass, 11.0);  // aircraft/aerosonde.toml [mass]
   EXPECT_EQ(m->empty_mass.inertia_B, m->mass.inertia_B);
-  State x;
+  State x(m->layout);
   initialize_fuel(*m, x);
   EXPECT_EQ(mass_properties(*m, x).mass, m->mass.mass);
   EXPECT_TRUE(engine_has_fuel(*m, x, 0));
@@ -208,35 +221,35 @@ TEST(MassState, WithoutTanksTheModelsMassIsTheFilesMass) {
 TEST(MassState, InertiaRateIsTheDerivativeOfTheInertiaAboutTheMovingCg) {
   const AircraftModelPtr m = compile_text(kTwin);
   const State x = with_fuel(60.0, 30.0, 40.0);
-  const TankArray rate{-0.3, -0.1, -0.7};  // uneven: the centre of mass moves
+  const std::vector<double> rate{-0.3, -0.1, -0.7};  // uneven: the centre of mass moves
   const double h = 1e-3;
   State xp = x, xm = x;
   for (int i = 0; i < 3; ++i) {
-    xp.x[State::kTank + i] += h * rate[i];
-    xm.x[State::kTank + i] -= h * rate[i];
+    xp.x[twin_tank(i)] += h * rate[i];
+    xm.x[twin_tank(i)] -= h * rate[i];
   }
   const Mat3 numeric = (mass_properties(*m, xp).inertia_B - mass_properties(*m, xm).inertia_B) / (2.0 * h);
-  const Mat3 analytic = inertia_rate(*m, mass_properties(*m, x), rate);
+  const Mat3 analytic = inertia_rate(*m, mass_properties(*m, x), rate.data());
   EXPECT_GT(analytic.norm(), 1.0);
   EXPECT_LT((analytic - numeric).norm(), 1e-6 * analytic.norm()) << analytic << "\n" << numeric;
 }
 
 TEST(MassState, EnginesDrawFromTheirLowestPriorityTanksInProportionToCapacity) {
   const AircraftModelPtr m = compile_text(kTwin);
-  const double flow[State::kMaxEngines] = {0.02, 0.01};
+  const double flow[2] = {0.02, 0.01};
   // The centre tank (priority 0, feeds both) supplies both engines while it has fuel.
-  TankArray r = tank_drain_rates(*m, with_fuel(90.0, 90.0, 10.0), flow);
+  std::vector<double> r = drain(*m, with_fuel(90.0, 90.0, 10.0), flow);
   EXPECT_DOUBLE_EQ(r[0], 0.0);
   EXPECT_DOUBLE_EQ(r[1], 0.0);
   EXPECT_DOUBLE_EQ(r[2], -0.03);
   // Empty: each engine draws from its own wing tank.
-  r = tank_drain_rates(*m, with_fuel(90.0, 90.0, 0.0), flow);
+  r = drain(*m, with_fuel(90.0, 90.0, 0.0), flow);
   EXPECT_DOUBLE_EQ(r[0], -0.02);
   EXPECT_DOUBLE_EQ(r[1], -0.01);
   EXPECT_DOUBLE_EQ(r[2], 0.0);
   // Left wing dry as well: the left engine has no fuel and its flow is not drawn.
   const State dry = with_fuel(0.0, 90.0, 0.0);
-  r = tank_drain_rates(*m, dry, flow);
+  r = drain(*m, dry, flow);
   EXPECT_DOUBLE_EQ(r[0], 0.0);
   EXPECT_DOUBLE_EQ(r[1], -0.01);
   EXPECT_FALSE(engine_has_fuel(*m, dry, 0));
@@ -272,10 +285,10 @@ capacity_kg = 90.0
 position_m = [0.0, 1.0, 0.0]
 )";
   const AircraftModelPtr s = compile_text(shared);
-  const double one[State::kMaxEngines] = {0.04};
-  State x;
+  const double one[1] = {0.04};
+  State x(s->layout);
   initialize_fuel(*s, x);
-  r = tank_drain_rates(*s, x, one);
+  r = drain(*s, x, one);
   EXPECT_DOUBLE_EQ(r[0], -0.01);
   EXPECT_DOUBLE_EQ(r[1], -0.03);
 }
@@ -308,13 +321,13 @@ TEST(FuelRun, FuelBurntIsTsfcTimesThrustTimesTime) {
   double lowest = 1e9;
   while (sim.time() < 100.0 - 1e-9) {
     ASSERT_EQ(sim.step(), StepStatus::Ok);
-    for (int i = 0; i < 3; ++i) lowest = std::min(lowest, sim.state().x[State::kTank + i]);
+    for (int i = 0; i < 3; ++i) lowest = std::min(lowest, sim.state().x[twin_tank(i)]);
   }
   const double burnt = 2.0e-5 * 500.0 * 2.0 * 100.0;  // tsfc T t over both engines: 2 kg
   const State& x = sim.state();
-  EXPECT_NEAR(centre0 - x.x[State::kTank + 2], burnt, 1e-9);  // all from the centre tank (priority 0)
-  EXPECT_DOUBLE_EQ(x.x[State::kTank], 90.0);
-  EXPECT_DOUBLE_EQ(x.x[State::kTank + 1], 90.0);
+  EXPECT_NEAR(centre0 - x.x[twin_tank(2)], burnt, 1e-9);  // all from the centre tank (priority 0)
+  EXPECT_DOUBLE_EQ(x.x[twin_tank(0)], 90.0);
+  EXPECT_DOUBLE_EQ(x.x[twin_tank(1)], 90.0);
   EXPECT_NEAR(sim.evaluate_now().mass.mass, m->mass.mass - burnt, 1e-9);
   EXPECT_GE(lowest, 0.0);
 }
@@ -336,22 +349,22 @@ TEST(FuelRun, ATankRunningDryStopsItsDrainAndTheEngineHasNoFuel) {
   while (sim.time() < 120.0 - 1e-9) {
     ASSERT_EQ(sim.step(), StepStatus::Ok);
     ASSERT_TRUE(sim.state().all_finite());
-    for (int i = 0; i < 3; ++i) lowest = std::min(lowest, sim.state().x[State::kTank + i]);
+    for (int i = 0; i < 3; ++i) lowest = std::min(lowest, sim.state().x[twin_tank(i)]);
     if (std::abs(sim.time() - 79.0) < 1e-9) left_had_fuel_at_79 = engine_has_fuel(m, sim.state(), 0);
   }
   const State& x = sim.state();
   EXPECT_GE(lowest, 0.0);  // never below zero
   EXPECT_TRUE(left_had_fuel_at_79);
-  EXPECT_EQ(x.x[State::kTank], 0.0);
-  EXPECT_EQ(x.x[State::kTank + 2], 0.0);
+  EXPECT_EQ(x.x[twin_tank(0)], 0.0);
+  EXPECT_EQ(x.x[twin_tank(2)], 0.0);
   EXPECT_FALSE(engine_has_fuel(m, x, 0));
   EXPECT_TRUE(engine_has_fuel(m, x, 1));
   // The right wing fed the right engine from 50 s on: 0.01 kg/s for 70 s, within one step's flow
   // of the instant the centre tank ran dry.
-  EXPECT_NEAR(90.0 - x.x[State::kTank + 1], 0.7, 2.0 * 0.01 * 0.01);
+  EXPECT_NEAR(90.0 - x.x[twin_tank(1)], 0.7, 2.0 * 0.01 * 0.01);
   // The left engine's flow (the Simple engine still reports it) drains nothing any more.
   const Evaluation ev = sim.evaluate_now();
-  const TankArray r = tank_drain_rates(m, x, ev.fuel_flow_kgps.data());
+  const std::vector<double> r = drain(m, x, ev.fuel_flow_kgps.data());
   EXPECT_EQ(r[0], 0.0);
   EXPECT_EQ(r[2], 0.0);
   EXPECT_DOUBLE_EQ(r[1], -ev.fuel_flow_kgps[1]);
@@ -363,7 +376,7 @@ TEST(FuelRun, TanksNeverGoBelowZeroNorRefillWithAnyIntegrator) {
   const AircraftModelPtr full = compile_text(kTwin);
   auto m = std::make_shared<AircraftModel>(*full);
   m->tanks[2].initial = 1.0;
-  m->mass = loaded_mass_properties(*m, TankArray{90.0, 90.0, 1.0});
+  m->mass = loaded_mass_properties(*m, std::vector<double>{90.0, 90.0, 1.0});
   for (const IntegratorKind integ : {IntegratorKind::RK4, IntegratorKind::RK45, IntegratorKind::AB2,
                                      IntegratorKind::AB3, IntegratorKind::Euler}) {
     Scenario s = still_air(m, 0.5);
@@ -374,17 +387,17 @@ TEST(FuelRun, TanksNeverGoBelowZeroNorRefillWithAnyIntegrator) {
     while (sim.time() < 60.0 - 1e-9) {
       ASSERT_EQ(sim.step(), StepStatus::Ok);
       for (int i = 0; i < 3; ++i) {
-        monotonic &= sim.state().x[State::kTank + i] <= last.x[State::kTank + i];
-        nonnegative &= sim.state().x[State::kTank + i] >= 0.0;
+        monotonic &= sim.state().x[twin_tank(i)] <= last.x[twin_tank(i)];
+        nonnegative &= sim.state().x[twin_tank(i)] >= 0.0;
       }
       last = sim.state();
     }
     const std::string name(integrator_name(integ));
     EXPECT_TRUE(monotonic) << name;
     EXPECT_TRUE(nonnegative) << name;
-    EXPECT_EQ(sim.state().x[State::kTank + 2], 0.0) << name;
+    EXPECT_EQ(sim.state().x[twin_tank(2)], 0.0) << name;
     // 10 s on the wing tanks after the centre ran dry: 0.1 kg each, within a step's flow or two.
-    EXPECT_NEAR(90.0 - sim.state().x[State::kTank], 0.1, 3.0 * 0.01 * 0.01) << name;
+    EXPECT_NEAR(90.0 - sim.state().x[twin_tank(0)], 0.1, 3.0 * 0.01 * 0.01) << name;
   }
 }
 
@@ -434,7 +447,7 @@ size_m = [0.4, 1.0, 0.2]
   const double w0 = 1.0, I0 = izz(100.0);
   while (sim.time() < 90.0 - 1e-9) ASSERT_EQ(sim.step(), StepStatus::Ok);
   const double fuel = 100.0 - 1.0 * 90.0;  // 1e-3 kg/(N s) x 1000 N x 90 s
-  EXPECT_NEAR(total_fuel(sim.state()), fuel, 1e-9);
+  EXPECT_NEAR(total_fuel(sim.model(), sim.state()), fuel, 1e-9);
   const Vec3 w = sim.state().w_IB_B();
   const double expected = I0 * w0 / izz(fuel);  // 2.8 times the start
   EXPECT_GT(expected, 2.5);

@@ -240,9 +240,10 @@ TEST(NoAllocation, DerivativesAndStepForEveryAircraftEarthAndIntegrator) {
           for (int i = 0; i < 3; ++i) sim.step();  // past the Adams-Bashforth start-up
           const State x = sim.state();
           const Controls u = sim.controls();
-          StateDerivative xdot;
-          Workspace ws;
+          StateDerivative xdot(model->layout);
+          Workspace ws(*model);
           Evaluation ev;
+          ev.size_for(*model);
           long allocs = 0, frees = 0;
           {
             CountingScope c;
@@ -285,9 +286,10 @@ TEST(NoAllocation, DerivativesAndStepWithTheGearOnTheGround) {
     sim.step();
     const State x = sim.state();
     const Controls u = sim.controls();
-    StateDerivative xdot;
-    Workspace ws;
+    StateDerivative xdot(model->layout);
+    Workspace ws(*model);
     Evaluation ev;
+    ev.size_for(*model);
     long allocs = 0, frees = 0;
     {
       CountingScope c;
@@ -373,12 +375,13 @@ position_m = [0.8, 0.0, 0.3]
       const Scenario s = make_scenario(model, e, integ, false);
       Simulation sim(s);
       for (int i = 0; i < 3; ++i) sim.step();
-      ASSERT_GT(sim.state().x[State::kTank + 2], 0.0) << what;
+      ASSERT_GT(sim.state().x[std::size_t(model->layout.tank + 2)], 0.0) << what;
       const State x = sim.state();
       const Controls u = sim.controls();
-      StateDerivative xdot;
-      Workspace ws;
+      StateDerivative xdot(model->layout);
+      Workspace ws(*model);
       Evaluation ev;
+      ev.size_for(*model);
       long allocs = 0, frees = 0;
       {
         CountingScope c;
@@ -388,9 +391,9 @@ position_m = [0.8, 0.0, 0.3]
         allocs = c.allocations();
         frees = c.deallocations();
       }
-      EXPECT_LT(xdot.x[State::kTank + 2], 0.0) << what;
-      EXPECT_EQ(sim.state().x[State::kTank + 2], 0.0) << what << ": the centre tank ran dry";
-      EXPECT_LT(sim.state().x[State::kTank], 90.0) << what << ": then the wings fed";
+      EXPECT_LT(xdot.x[std::size_t(model->layout.tank + 2)], 0.0) << what;
+      EXPECT_EQ(sim.state().x[std::size_t(model->layout.tank + 2)], 0.0) << what << ": the centre tank ran dry";
+      EXPECT_LT(sim.state().x[std::size_t(model->layout.tank)], 90.0) << what << ": then the wings fed";
       EXPECT_EQ(allocs, 0) << what;
       EXPECT_EQ(frees, 0) << what;
       EXPECT_TRUE(sim.state().all_finite()) << what;
@@ -462,9 +465,10 @@ TEST(NoAllocation, DerivativesAndStepWithActuatorsAndGroundEffect) {
   for (int i = 0; i < 3; ++i) sim.step();
   const State x = sim.state();
   const Controls u = sim.controls();
-  StateDerivative xdot;
-  Workspace ws;
+  StateDerivative xdot(model->layout);
+  Workspace ws(*model);
   Evaluation ev;
+  ev.size_for(*model);
   long allocs = 0, frees = 0;
   {
     CountingScope c;
@@ -475,8 +479,8 @@ TEST(NoAllocation, DerivativesAndStepWithActuatorsAndGroundEffect) {
     frees = c.deallocations();
   }
   EXPECT_LT(ev.ground_effect_drag, 0.99);  // in ground effect
-  EXPECT_NE(xdot.x[State::kActuator + int(Control::Flap)], 0.0);  // flaps moving
-  EXPECT_NE(xdot.x[State::kActuator + int(Control::Gear)], 0.0);  // gear moving
+  EXPECT_NE(xdot.x[std::size_t(model->layout.actuator[int(Control::Flap)])], 0.0);  // flaps moving
+  EXPECT_NE(xdot.x[std::size_t(model->layout.actuator[int(Control::Gear)])], 0.0);  // gear moving
   EXPECT_EQ(allocs, 0);
   EXPECT_EQ(frees, 0);
   EXPECT_TRUE(sim.state().all_finite());

@@ -83,12 +83,12 @@ TEST(PistonPropeller, ShaftEquilibriumWhereEngineTorqueMeetsPropellerTorque) {
   for (int k = 0; k < 200; ++k) (excess(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
   const double omega_eq = 0.5 * (lo + hi);
 
-  double sub[kEngineSubStates] = {0, 0, 0, 0};
+  double sub[kEngineSubStates] = {0, 0};
   const EngineCondition c = air(V, 1.0);
   piston_settle(e, sub, c);
   EXPECT_NEAR(sub[kEngineLevel], omega_eq, 1e-6 * omega_eq);
   // At the settled speed the shaft does not accelerate.
-  double rates[kEngineSubStates] = {0, 0, 0, 0};
+  double rates[kEngineSubStates] = {0, 0};
   piston_rates(e, sub, c, rates);
   EXPECT_NEAR(rates[kEngineLevel] * e.rotor_inertia, 0.0, 1e-6);
 
@@ -146,9 +146,10 @@ cp = [0.06, 0.04, -0.01, -0.05]
 TEST(PistonPropeller, WindmillsWherePowerCoefficientVanishes) {
   const auto m = compile_aircraft(parse_toml_string(kWindmill, "windmill.toml"), "windmill.toml");
   const Engine& e = m->engines.at(0);
-  double sub[kEngineSubStates] = {0, 0, static_cast<double>(EngineFailure::EngineOut), 0};
+  double sub[kEngineSubStates] = {0, 0};
   const double V = 50.0;
-  const EngineCondition c = air(V, 1.0);
+  EngineCondition c = air(V, 1.0);
+  c.failure = static_cast<int>(EngineFailure::EngineOut);
   piston_settle(e, sub, c);
   // C_P = 0 between J = 0.6 (0.04) and 1.0 (-0.01): J0 = 0.6 + 0.4 * 0.04 / 0.05 = 0.92.
   const double J0 = 0.6 + 0.4 * 0.04 / 0.05;
@@ -164,7 +165,7 @@ TEST(PistonPropeller, WindmillsWherePowerCoefficientVanishes) {
   EXPECT_LT(p.thrust, 0.0);
   // From a faster spin the shaft decelerates towards it (propeller torque positive there).
   sub[kEngineLevel] = 1.5 * omega;
-  double rates[kEngineSubStates] = {0, 0, 0, 0};
+  double rates[kEngineSubStates] = {0, 0};
   piston_rates(e, sub, c, rates);
   EXPECT_LT(rates[kEngineLevel], 0.0);
 }
@@ -204,7 +205,7 @@ governor_rpm = 2400.0
 TEST(PistonPropeller, ConstantSpeedSettlesAtTheGovernedSpeed) {
   const auto m = compile_aircraft(parse_toml_string(kConstantSpeed, "cs.toml"), "cs.toml");
   const Engine& e = m->engines.at(0);
-  double sub[kEngineSubStates] = {0, 0, 0, 0};
+  double sub[kEngineSubStates] = {0, 0};
   const double V = 60.0;
   const EngineCondition c = air(V, 1.0);
   piston_settle(e, sub, c);
@@ -219,7 +220,7 @@ TEST(PistonPropeller, ConstantSpeedSettlesAtTheGovernedSpeed) {
   const double cp = (1 - wp) * (0.04 + J * (0.02 - 0.04)) + wp * (0.12 + J * (0.10 - 0.12));
   EXPECT_NEAR(kRho * n * n * n * std::pow(2.0, 5) * cp, P, 1e-6 * P);
   // Held there: no shaft acceleration, no pitch change.
-  double rates[kEngineSubStates] = {0, 0, 0, 0};
+  double rates[kEngineSubStates] = {0, 0};
   piston_rates(e, sub, c, rates);
   EXPECT_NEAR(rates[kEngineLevel], 0.0, 1e-6);
   EXPECT_NEAR(rates[kEngineAux], 0.0, 1e-12);

@@ -63,8 +63,8 @@ Evaluation air_at(double rho, double tas, double mach, double alt) {
 
 TEST(ThrustWrench, MomentAboutTheInstantsCentreOfMass) {
   const auto m = load_aircraft(std::string(FDMKIT_SOURCE_DIR) + "/tests/data/turbofan_test.toml");
-  State x;
-  engine_substate(x, 0)[kEngineLevel] = 1.0;  // military: 66000 N at 5000 m, Mach 0.4
+  State x(m->layout);
+  engine_substate(*m, x, 0)[kEngineLevel] = 1.0;  // military: 66000 N at 5000 m, Mach 0.4
   Controls u;
   u[Control::Throttle] = 1.0;
   Workspace ws;
@@ -82,8 +82,8 @@ TEST(ThrustWrench, MomentAboutTheInstantsCentreOfMass) {
 
 TEST(ThrustWrench, GyroscopicMomentOfTheRotatingParts) {
   const auto m = load_aircraft(std::string(FDMKIT_SOURCE_DIR) + "/tests/data/turbofan_test.toml");
-  State x;
-  engine_substate(x, 0)[kEngineLevel] = 0.5;  // rotor at (1500 + 5000) / 2 rpm
+  State x(m->layout);
+  engine_substate(*m, x, 0)[kEngineLevel] = 0.5;  // rotor at (1500 + 5000) / 2 rpm
   Controls u;
   u[Control::Throttle] = 0.5;
   Workspace ws;
@@ -107,7 +107,7 @@ TEST(ThrustWrench, GyroscopicMomentOfTheRotatingParts) {
 
 TEST(ThrustWrench, PropellerTorqueReactionOpposesTheRotation) {
   const auto m = load_aircraft(std::string(FDMKIT_SOURCE_DIR) + "/tests/data/piston_apc10x7.toml");
-  State x;
+  State x(m->layout);
   Controls u;
   u[Control::Throttle] = 1.0;
   Evaluation ev = air_at(1.225, 10.0, 0.03, 0.0);
@@ -115,10 +115,10 @@ TEST(ThrustWrench, PropellerTorqueReactionOpposesTheRotation) {
   c.rho = 1.225;
   c.tas = 10.0;
   c.throttle = 1.0;
-  settle_engine(m->engines[0], engine_substate(x, 0), c);
+  settle_engine(m->engines[0], engine_substate(*m, x, 0), c);
   Workspace ws;
   thrust_wrench(*m, x, u, ws, ev);
-  const double omega = engine_substate(x, 0)[kEngineLevel];
+  const double omega = engine_substate(*m, x, 0)[kEngineLevel];
   // Roll moment: the reaction -P / Omega (clockwise rotation from behind: the airframe rolls left),
   // plus the thrust's arm (position z = 0.05 below the CG: T x arm gives no roll).
   EXPECT_NEAR(ev.m_thrust_B.x(), -ev.engine_power_w[0] / omega, 1e-9);

@@ -17,7 +17,8 @@ const double kTsfcUnit = units::kLbmToKg / (units::kLbfToN * 3600.0);
 struct Jet {
   AircraftModelPtr model = load_aircraft(kFile);
   const Engine& e = model->engines.at(0);
-  double sub[kEngineSubStates] = {0, 0, 0, 0};
+  double sub[kEngineSubStates] = {0, 0};
+  int failure = 0;
   std::uint64_t clamped = 0;
   EnginePoint at(double level, double alt, double mach, double reverser_pos = 0.0) {
     sub[kEngineLevel] = level;
@@ -27,6 +28,7 @@ struct Jet {
     c.mach = mach;
     c.rho = 1.0;
     c.throttle = level;
+    c.failure = failure;
     return turbofan_point(e, sub, c, clamped);
   }
 };
@@ -74,7 +76,7 @@ TEST(Turbofan, FuelFlowIsTsfcTimesThrust) {
   EXPECT_NEAR(j.at(1.0, 5000.0, 0.4).fuel_flow, 0.6 * kTsfcUnit * 66000.0, 1e-12);
   EXPECT_NEAR(j.at(1.5, 0.0, 0.0).fuel_flow, 1.8 * kTsfcUnit * 150000.0, 1e-12);
   // A failed engine burns nothing, whatever its spool still gives.
-  j.sub[kEngineFailure] = static_cast<double>(EngineFailure::Flameout);
+  j.failure = static_cast<int>(EngineFailure::Flameout);
   EnginePoint p = j.at(0.5, 0.0, 0.0);
   EXPECT_EQ(p.fuel_flow, 0.0);
 }

@@ -62,7 +62,7 @@ Roll fly(const std::string& scenario) {
     const Evaluation ev = sim.evaluate_now();
     const bool on = ev.gear.on_ground > 0;
     const double x = (sim.state().r_I() - r0).norm(), v = ev.v_EB_N.norm();
-    for (int i = 0; i < kMaxGear; ++i) {
+    for (std::size_t i = 0; i < ev.gear.normal.size(); ++i) {
       if (!std::isfinite(ev.gear.normal[i]) || !std::isfinite(ev.gear.compression[i])) r.finite = false;
       r.max_compression = std::max(r.max_compression, ev.gear.compression[i]);
     }

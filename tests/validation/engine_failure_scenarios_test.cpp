@@ -33,14 +33,14 @@ TEST(EngineFailureScenarios, Boeing737FailedEngineSpoolsDownWithItsTimeConstant)
   Simulation sim(s);
   const double t_fail = failure_time(sim, 10.0);
   while (sim.time() < t_fail - 1e-9) sim.step();
-  const double p0 = engine_substate(sim.state(), 0)[kEngineLevel];  // steady at the trim throttle
+  const double p0 = engine_substate(sim.model(), sim.state(), 0)[kEngineLevel];  // steady at the trim throttle
   EXPECT_NEAR(p0, s.trim->throttle_frac, 1e-9);
   const Evaluation e0 = sim.evaluate_now();
   EXPECT_EQ(e0.fuel_flow_kgps[0], 0.0);  // failed at this step's end: no fuel from now on
   EXPECT_GT(e0.fuel_flow_kgps[1], 0.0);
   for (const double dt_after : {0.5, 2.0, 6.0}) {
     while (sim.time() < t_fail + dt_after - 1e-9) sim.step();
-    const double p = engine_substate(sim.state(), 0)[kEngineLevel];
+    const double p = engine_substate(sim.model(), sim.state(), 0)[kEngineLevel];
     const double closed_form = -1.0 + (p0 + 1.0) * std::exp(-(sim.time() - t_fail) / tau);
     EXPECT_NEAR(p, closed_form, 1e-7) << "t - t_fail = " << dt_after;
     EXPECT_EQ(sim.evaluate_now().fuel_flow_kgps[0], 0.0);
@@ -70,9 +70,9 @@ TEST(EngineFailureScenarios, CessnaPropellerWindmillsWhereItsPowerCoefficientVan
   Simulation sim(s);
   const double t_fail = failure_time(sim, 10.0);
   while (sim.time() < t_fail - 1e-9) sim.step();
-  const double fuel_at_failure = total_fuel(sim.state());
+  const double fuel_at_failure = total_fuel(sim.model(), sim.state());
   while (sim.time() < s.duration - 1e-9) ASSERT_EQ(sim.step(), StepStatus::Ok);
-  EXPECT_EQ(total_fuel(sim.state()), fuel_at_failure);
+  EXPECT_EQ(total_fuel(sim.model(), sim.state()), fuel_at_failure);
   const Evaluation ev = sim.evaluate_now();
   const double n = ev.engine_rpm[0] / 60.0;  // rev/s
   ASSERT_GT(n, 0.0);

@@ -202,8 +202,9 @@ void check_trim(const std::string& id, bool law_engaged) {
     s.aircraft = std::move(m);
   }
   State x = initial_state(s.env.earth, s.initial);
-  daveml_sample_control_law(*s.aircraft, s.env, s.base_controls, 0.0, x);
+  x.conform(s.aircraft->layout);
   Workspace ws;
+  daveml_sample_control_law(*s.aircraft, s.env, s.base_controls, 0.0, ws, x);
   StateDerivative xd;
   derivatives(*s.aircraft, s.env, x, s.base_controls, 0.0, ws, xd);
   // d/dt of the NED velocity by a central difference over +-1 ms along the state derivative. (A
@@ -211,7 +212,7 @@ void check_trim(const std::string& id, bool law_engaged) {
   // points: 8.1e-5 m/s^2 near the pole, where it turns at w = 1.76 deg/s.)
   const double h = 1e-3;
   State xp = x, xm = x;
-  for (int i = 0; i < State::kSize; ++i) {
+  for (std::size_t i = 0; i < x.x.size(); ++i) {
     xp.x[i] += h * xd.x[i];
     xm.x[i] -= h * xd.x[i];
   }

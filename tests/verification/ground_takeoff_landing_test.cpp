@@ -59,7 +59,7 @@ Track fly(const std::string& name, double ground) {
     const Evaluation ev = sim.evaluate_now();
     const bool on = ev.gear.on_ground > 0;
     const double x = sim.state().r_I().x(), v = ev.v_EB_N.norm();
-    for (int i = 0; i < kMaxGear; ++i) {
+    for (std::size_t i = 0; i < ev.gear.normal.size(); ++i) {
       if (!std::isfinite(ev.gear.normal[i])) tr.finite = false;
       tr.max_compression = std::max(tr.max_compression, ev.gear.compression[i]);
       tr.max_normal = std::max(tr.max_normal, ev.gear.normal[i]);

@@ -1,5 +1,5 @@
 #pragma once
-// Control-surface actuators (State::kActuator slots, docs/aircraft-format.md [controls]). A
+// Control-surface actuators (their states: model.layout.actuator, docs/aircraft-format.md [controls]). A
 // channel without actuator dynamics passes its command through. Trim inputs (elevator_trim_rad,
 // aileron_trim_rad, rudder_trim_rad), each clamped to its own limits, are added to their
 // surface's command and the sum is clamped to the surface's limits.

@@ -23,7 +23,7 @@ double wing_height_agl(const AircraftModel& model, const Evaluation& ev);
 // Stall cut-off alpha0 for a flap position, attached flow (memory 0).
 double stall_alpha0(const AeroModel& aero, double flap);
 
-// The memory of stall hysteresis (State::kAeroMemory): 0 attached, 1 separated. It follows, by a
+// The memory of stall hysteresis (model.layout.aero_memory): 0 attached, 1 separated. It follows, by a
 // first-order lag of hysteresis_time_constant, a switch that turns on when |alpha| exceeds alpha0
 // and off only when |alpha| falls below alpha0 - hysteresis (a Schmitt trigger: which threshold
 // applies is read from the memory itself, m >= 1/2). Without hysteresis it stays 0.

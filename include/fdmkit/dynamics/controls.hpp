@@ -33,7 +33,7 @@ inline constexpr std::array<std::string_view, kControlCount> kControlNames{
     "elevator_rad", "aileron_rad", "rudder_rad", "throttle_frac", "flap_rad",
     "speedbrake_frac", "gear_frac", "brake_frac", "steering_rad", "elevator_trim_rad",
     "brake_left_frac", "brake_right_frac", "aileron_trim_rad", "rudder_trim_rad", "reverser_frac"};
-static_assert(kControlCount <= 16, "one actuator slot per channel (State::kMaxActuators)");
+static_assert(kControlCount <= 16, "one actuator state per channel at most (StateLayout::kChannels)");
 
 std::optional<Control> control_from_name(std::string_view name);
 

@@ -6,7 +6,7 @@
 namespace fdmkit {
 
 // The control law's commands: u_out is u with the channels the law commands replaced, either by
-// the values held in the state x (sampled once per step) or, for a continuously evaluated law, by
+// the values held in x's discrete state (sampled once per step) or, for a continuously evaluated law, by
 // evaluating it from `ev` (air data, geodetic, R_IN and R_IB must be set). Without a control
 // block u_out = u.
 void daveml_control_law(const AircraftModel& model, const State& x, const Evaluation& ev,
@@ -14,10 +14,10 @@ void daveml_control_law(const AircraftModel& model, const State& x, const Evalua
 
 // Samples what a DAVE-ML control law holds over the next step, at the state x and time t: the
 // scenario's scheduled commands (continuous law) or the law's outputs (per-step law), stored in
-// x's held slots. Called by the Simulation after every step and for the initial state; does
-// nothing for a model without such slots.
+// x's discrete state. Called by the Simulation after every step and for the initial state; does
+// nothing for a model without such values. `ws` is scratch (its `scratch` evaluation is used).
 void daveml_sample_control_law(const AircraftModel& model, const Environment& env, const Controls& u,
-                               double t, State& x);
+                               double t, Workspace& ws, State& x);
 
 // The aerodynamic block: coefficients (also stored in ev.coefficients for CX..Cn), force and
 // moment about the centre of mass into ev.f_aero_B, ev.m_aero_B.

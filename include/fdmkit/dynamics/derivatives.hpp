@@ -3,6 +3,7 @@
 // data, forces, moments, accelerations); `derivatives` packs it into the state derivative and
 // `outputs` keeps it for logging. All three are pure: no I/O, no allocation, no mutable globals.
 #include <cstdint>
+#include <vector>
 
 #include "fdmkit/dynamics/controls.hpp"
 #include "fdmkit/dynamics/state.hpp"
@@ -10,12 +11,6 @@
 #include "fdmkit/model/aircraft_model.hpp"
 
 namespace fdmkit {
-
-// Per-simulation scratch and counters of numerical trouble (the hot loop never throws).
-struct Workspace {
-  std::uint64_t clamped_lookups = 0;
-  std::uint64_t evaluations = 0;
-};
 
 struct AirData {
   double tas = 0.0;      // m/s
@@ -31,8 +26,8 @@ struct AirData {
 struct GearOutput {
   Vec3 f_B = Vec3::Zero();                  // N
   Vec3 m_B = Vec3::Zero();                  // N m
-  std::array<double, kMaxGear> normal{};    // normal force of each contact point, N (>= 0)
-  std::array<double, kMaxGear> compression{};  // m (0 when off the ground)
+  std::vector<double> normal;               // normal force of each contact point, N (>= 0)
+  std::vector<double> compression;          // m (0 when off the ground)
   int on_ground = 0;                        // contact points carrying load (weight on wheels if > 0)
 };
 
@@ -42,15 +37,17 @@ struct Evaluation {
   MassProperties mass{0.0, Vec3::Zero(), Mat3::Identity(), Mat3::Identity()};
   Controls commands{};             // pilot commands after the control law (the actuators' input)
   Controls surfaces{};             // surface and lever positions after the actuators
-  std::array<double, State::kMaxEngines> engine_thrust_n{};
-  std::array<double, State::kMaxEngines> fuel_flow_kgps{};
-  std::array<double, State::kMaxEngines> engine_rpm{};       // rotating parts (propeller, fan), rev/min
-  std::array<double, State::kMaxEngines> engine_power_w{};   // shaft power a piston engine delivers
-  std::array<double, State::kMaxEngines> prop_efficiency{};  // propeller J C_T / C_P (0 for jets)
-  std::array<double, State::kMaxEngines> engine_level{};     // turbofan power level (-1 off .. 2 full afterburner)
+  // Per engine (sized by size_for(); the step reuses the storage).
+  std::vector<double> engine_thrust_n;
+  std::vector<double> fuel_flow_kgps;
+  std::vector<double> engine_rpm;       // rotating parts (propeller, fan), rev/min
+  std::vector<double> engine_power_w;   // shaft power a piston engine delivers
+  std::vector<double> prop_efficiency;  // propeller J C_T / C_P (0 for jets)
+  std::vector<double> engine_level;     // turbofan power level (-1 off .. 2 full afterburner)
+  std::vector<double> tank_rate_kgps;   // per tank: d fuel / dt
   Geodetic geodetic{};
   double height_agl = 1e9;         // CG above the ground plane, m (ground effect, gear)
-  double aero_memory = 0.0;        // State::kAeroMemory of this instant: 1 = flow separated
+  double aero_memory = 0.0;        // stall memory of this instant (layout.aero_memory): 1 = flow separated
   double ground_effect_h_over_b = 1e9;  // wing height over the ground / span
   double ground_effect_lift = 1.0; // factor on the attached lift (1 out of ground effect)
   double ground_effect_drag = 1.0; // factor on the polar's induced drag (1 out of ground effect)
@@ -69,6 +66,35 @@ struct Evaluation {
   std::array<double, kCoefCount> coefficients{};
   Vec3 a_IB_I = Vec3::Zero();      // inertial acceleration of the centre of mass
   Vec3 w_dot_B = Vec3::Zero();
+
+  // Sizes the per-engine, per-tank and per-contact vectors for `model` (no allocation when they
+  // already are).
+  void size_for(const AircraftModel& model);
+};
+
+// Per-simulation scratch and counters of numerical trouble (the hot loop never throws). `ev` is
+// the evaluation derivatives() fills; `scratch` serves the evaluations between steps (turbulence,
+// triggers, outputs), so neither is built anew per call.
+struct Workspace {
+  Workspace() = default;
+  // Sized for `model`: the first evaluation then allocates nothing either.
+  explicit Workspace(const AircraftModel& model) {
+    ev.size_for(model);
+    scratch.size_for(model);
+  }
+  std::uint64_t clamped_lookups = 0;
+  std::uint64_t evaluations = 0;
+  Evaluation ev;
+  Evaluation scratch;
+  // A state of another layout (a rigid-body state from initial_state(), for an analysis) padded to
+  // the model's: its missing sub-states and discrete values are zero. Runs never need it.
+  State conformed;
+  const State& conform(const State& x, const StateLayout& layout) {
+    if (x.conforms(layout)) return x;
+    conformed = x;
+    conformed.conform(layout);
+    return conformed;
+  }
 };
 
 // The centre of mass the moments are taken about.
@@ -76,6 +102,8 @@ inline const Vec3& cg_of(const AircraftModel& model, const Evaluation& ev) {
   return ev.mass.mass > 0.0 ? ev.mass.cg_B : model.mass.cg_B;
 }
 
+// Both take a state of the model's layout; a state with fewer values (the rigid body alone) is
+// taken with the missing ones zero (Workspace::conform).
 void evaluate(const AircraftModel& model, const Environment& env, const State& x,
               const Controls& u, double t, Workspace& ws, Evaluation& ev);
 

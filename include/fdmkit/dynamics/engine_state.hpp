@@ -1,5 +1,5 @@
 #pragma once
-// Engine sub-states (State::kEngine slots: spool, rotor speed, reverser ...).
+// Engine states (model.layout.engine: spool, rotor speed, reverser ...).
 #include "fdmkit/dynamics/derivatives.hpp"
 
 namespace fdmkit {

@@ -1,7 +1,8 @@
 #pragma once
 // Integrators, separate from the physics: they see the state as one vector and call f(x, t, xdot).
 // Adams-Bashforth keeps its derivative history here (owned by the simulation, cleared by reset),
-// never inside a model. The step allocates nothing.
+// never inside a model. They loop over exactly the model's continuous states (State::x); the
+// discrete values (State::d) ride along unchanged. After prepare() the step allocates nothing.
 #include <array>
 #include <cmath>
 #include <optional>
@@ -34,6 +35,10 @@ class Integrator {
       : kind_(kind), tol_(tol) {}
 
   IntegratorKind kind() const { return kind_; }
+  // Sizes the stage buffers like x (a run's first step would otherwise allocate them).
+  void prepare(const State& x) {
+    for (State* s : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &tmp_, &y5_, &fn_, &hist_[0], &hist_[1]}) *s = x;
+  }
   const IntegratorStats& stats() const { return stats_; }
   void reset() {
     history_count_ = 0;
@@ -67,19 +72,34 @@ class Integrator {
 
  private:
   static void axpy(State& x, double a, const State& k) {
-    for (int i = 0; i < State::kSize; ++i) x.x[i] += a * k.x[i];
+    const std::size_t n = x.x.size();
+    double* xi = x.x.data();
+    const double* ki = k.x.data();
+    for (std::size_t i = 0; i < n; ++i) xi[i] += a * ki[i];
+  }
+
+  // out = x + a k over the continuous states (out.d is the caller's).
+  static void stage(State& out, const State& x, double a, const State& k) {
+    const std::size_t n = x.x.size();
+    out.x.resize(n);
+    double* o = out.x.data();
+    const double* xi = x.x.data();
+    const double* ki = k.x.data();
+    for (std::size_t i = 0; i < n; ++i) o[i] = xi[i] + a * ki[i];
   }
 
   template <class F>
   void rk4(F& f, State& x, double t, double dt) {
     f(x, t, k1_);
-    tmp_ = x; axpy(tmp_, 0.5 * dt, k1_);
+    tmp_.d = x.d;  // held over the step: copied once
+    stage(tmp_, x, 0.5 * dt, k1_);
     f(tmp_, t + 0.5 * dt, k2_);
-    tmp_ = x; axpy(tmp_, 0.5 * dt, k2_);
+    stage(tmp_, x, 0.5 * dt, k2_);
     f(tmp_, t + 0.5 * dt, k3_);
-    tmp_ = x; axpy(tmp_, dt, k3_);
+    stage(tmp_, x, dt, k3_);
     f(tmp_, t + dt, k4_);
-    for (int i = 0; i < State::kSize; ++i)
+    const int n = x.size();
+    for (int i = 0; i < n; ++i)
       x.x[i] += dt / 6.0 * (k1_.x[i] + 2.0 * k2_.x[i] + 2.0 * k3_.x[i] + k4_.x[i]);
     ++stats_.accepted;
   }
@@ -88,8 +108,9 @@ class Integrator {
   template <class F>
   void adams_bashforth(F& f, State& x, double t, double dt) {
     const int order = (kind_ == IntegratorKind::AB2) ? 2 : 3;
-    State fn;
+    State& fn = fn_;
     f(x, t, fn);
+    const int n = x.size();
     if (history_count_ < order - 1) {
       hist_[1] = hist_[0];
       hist_[0] = fn;
@@ -98,9 +119,9 @@ class Integrator {
       return;
     }
     if (order == 2) {
-      for (int i = 0; i < State::kSize; ++i) x.x[i] += dt * (1.5 * fn.x[i] - 0.5 * hist_[0].x[i]);
+      for (int i = 0; i < n; ++i) x.x[i] += dt * (1.5 * fn.x[i] - 0.5 * hist_[0].x[i]);
     } else {
-      for (int i = 0; i < State::kSize; ++i)
+      for (int i = 0; i < n; ++i)
         x.x[i] += dt * (23.0 * fn.x[i] - 16.0 * hist_[0].x[i] + 5.0 * hist_[1].x[i]) / 12.0;
     }
     hist_[1] = hist_[0];
@@ -123,6 +144,8 @@ class Integrator {
     constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
                      e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
     const double t_end = t + dt;
+    const int n = x.size();
+    tmp_ = x;  // the discrete values ride along in every stage
     double h = (h_next_ > 0.0) ? std::min(h_next_, dt) : dt;
     double tc = t;
     int guard = 0;
@@ -132,27 +155,29 @@ class Integrator {
       State& k1 = k1_; State& k2 = k2_; State& k3 = k3_; State& k4 = k4_;
       State& k5 = k5_; State& k6 = k6_; State& k7 = k7_;
       f(x, tc, k1);
-      for (int i = 0; i < State::kSize; ++i) tmp_.x[i] = x.x[i] + h * a21 * k1.x[i];
+      for (int i = 0; i < n; ++i) tmp_.x[i] = x.x[i] + h * a21 * k1.x[i];
       f(tmp_, tc + h / 5.0, k2);
-      for (int i = 0; i < State::kSize; ++i) tmp_.x[i] = x.x[i] + h * (a31 * k1.x[i] + a32 * k2.x[i]);
+      for (int i = 0; i < n; ++i) tmp_.x[i] = x.x[i] + h * (a31 * k1.x[i] + a32 * k2.x[i]);
       f(tmp_, tc + 3.0 * h / 10.0, k3);
-      for (int i = 0; i < State::kSize; ++i)
+      for (int i = 0; i < n; ++i)
         tmp_.x[i] = x.x[i] + h * (a41 * k1.x[i] + a42 * k2.x[i] + a43 * k3.x[i]);
       f(tmp_, tc + 4.0 * h / 5.0, k4);
-      for (int i = 0; i < State::kSize; ++i)
+      for (int i = 0; i < n; ++i)
         tmp_.x[i] = x.x[i] + h * (a51 * k1.x[i] + a52 * k2.x[i] + a53 * k3.x[i] + a54 * k4.x[i]);
       f(tmp_, tc + 8.0 * h / 9.0, k5);
-      for (int i = 0; i < State::kSize; ++i)
+      for (int i = 0; i < n; ++i)
         tmp_.x[i] = x.x[i] + h * (a61 * k1.x[i] + a62 * k2.x[i] + a63 * k3.x[i] + a64 * k4.x[i] +
                                   a65 * k5.x[i]);
       f(tmp_, tc + h, k6);
       State& y5 = y5_;
-      for (int i = 0; i < State::kSize; ++i)
+      y5.d = x.d;
+      y5.x.resize(x.x.size());
+      for (int i = 0; i < n; ++i)
         y5.x[i] = x.x[i] + h * (b1 * k1.x[i] + b3 * k3.x[i] + b4 * k4.x[i] + b5 * k5.x[i] +
                                 b6 * k6.x[i]);
       f(y5, tc + h, k7);
       double err = 0.0;
-      for (int i = 0; i < State::kSize; ++i) {
+      for (int i = 0; i < n; ++i) {
         const double ei = h * (e1 * k1.x[i] + e3 * k3.x[i] + e4 * k4.x[i] + e5 * k5.x[i] +
                                e6 * k6.x[i] + e7 * k7.x[i]);
         const double sc = tol_.abs + tol_.rel * std::max(std::abs(x.x[i]), std::abs(y5.x[i]));
@@ -178,7 +203,7 @@ class Integrator {
   IntegratorKind kind_;
   AdaptiveTolerance tol_;
   IntegratorStats stats_;
-  State k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_, y5_;
+  State k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_, y5_, fn_;
   std::array<State, 2> hist_{};
   int history_count_ = 0;
   double h_next_ = 0.0;

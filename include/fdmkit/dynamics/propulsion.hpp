@@ -2,7 +2,8 @@
 // Engines: the simple throttle-scaled thruster, Beard & McLain's DC-motor propeller, turbofans
 // from thrust tables with spool and reverser dynamics, and piston engines driving a tabulated
 // propeller with shaft dynamics and a governor. Every engine kind is a pure function of its
-// sub-state (four slots of the State, laid out below), the flight condition and the commands.
+// continuous states (two for turbofans and piston engines, none for the others: model.layout),
+// its latches (discrete: failure and held throttle), the flight condition and the commands.
 #include <cstdint>
 
 #include "fdmkit/dynamics/controls.hpp"
@@ -11,13 +12,14 @@
 
 namespace fdmkit {
 
-// The sub-state of engine i is State::kEngine + 4 i + k (k = kEngine...):
+// The continuous states of engine i start at x[layout.engine[i]] (k = kEngine...):
 inline constexpr int kEngineLevel = 0;    // turbofan power level p (-1 off, 0 idle, 1 military, 2 full
                                           // afterburner); piston shaft speed, rad/s
 inline constexpr int kEngineAux = 1;      // turbofan reverser position [0, 1]; constant-speed blade pitch, rad
-inline constexpr int kEngineFailure = 2;  // latched failure (EngineFailure as a number)
-inline constexpr int kEngineHeld = 3;     // the throttle a stuck_throttle failure holds
-inline constexpr int kEngineSubStates = 4;
+inline constexpr int kEngineSubStates = StateLayout::kEngineStates;
+// Its latches start at d[layout.engine_latch[i]]:
+inline constexpr int kLatchFailure = 0;   // latched failure (EngineFailure as a number)
+inline constexpr int kLatchHeldThrottle = 1;  // the throttle a stuck_throttle failure holds
 
 // Latched in the sub-state; a more severe failure replaces a milder one, never the reverse.
 enum class EngineFailure : int { None = 0, StuckThrottle = 1, Flameout = 2, EngineOut = 3 };
@@ -32,6 +34,8 @@ struct EngineCondition {
   double throttle = 0.0;  // throttle command (0..1, up to 2 for an afterburner)
   double reverser = 0.0;  // reverser_frac command
   bool has_fuel = true;
+  int failure = 0;           // the engine's latched EngineFailure
+  double held_throttle = 0.0;  // the lever a stuck_throttle failure holds
 };
 
 struct EnginePoint {
@@ -44,16 +48,35 @@ struct EnginePoint {
   double efficiency = 0.0;    // propeller efficiency J C_T / C_P (0 where C_P <= 0)
 };
 
-// Sub-state of engine i (4 doubles) inside a state vector.
-static_assert(kEngineSubStates == State::kEngineSlots);
-inline double* engine_substate(State& x, int i) { return x.x.data() + State::kEngine + kEngineSubStates * i; }
-inline const double* engine_substate(const State& x, int i) {
-  return x.x.data() + State::kEngine + kEngineSubStates * i;
+// The continuous states of engine i inside a state vector; nullptr for an engine without any.
+inline double* engine_substate(const AircraftModel& model, State& x, int i) {
+  const int o = model.layout.engine[static_cast<std::size_t>(i)];
+  return o >= 0 ? x.x.data() + o : nullptr;
+}
+inline const double* engine_substate(const AircraftModel& model, const State& x, int i) {
+  const int o = model.layout.engine[static_cast<std::size_t>(i)];
+  return o >= 0 ? x.x.data() + o : nullptr;
+}
+// Its latches (kLatchFailure, kLatchHeldThrottle) in the discrete state.
+inline double* engine_latch(const AircraftModel& model, State& x, int i) {
+  return x.d.data() + model.layout.engine_latch[static_cast<std::size_t>(i)];
+}
+inline const double* engine_latch(const AircraftModel& model, const State& x, int i) {
+  return x.d.data() + model.layout.engine_latch[static_cast<std::size_t>(i)];
+}
+inline EngineFailure engine_failure_of(const AircraftModel& model, const State& x, int i) {
+  return static_cast<EngineFailure>(static_cast<int>(engine_latch(model, x, i)[kLatchFailure] + 0.5));
+}
+// The condition's failure fields from engine i's latches.
+inline void set_latches(EngineCondition& c, const AircraftModel& model, const State& x, int i) {
+  const double* l = engine_latch(model, x, i);
+  c.failure = static_cast<int>(l[kLatchFailure] + 0.5);
+  c.held_throttle = l[kLatchHeldThrottle];
 }
 
 // Effective throttle: the held one after a stuck_throttle failure.
-double effective_throttle(const double* sub, double throttle);
-bool engine_failed(const double* sub);  // flameout or engine_out: no engine power
+double effective_throttle(const EngineCondition& c);
+bool engine_failed(const EngineCondition& c);  // flameout or engine_out: no engine power
 
 EnginePoint turbofan_point(const Engine& e, const double* sub, const EngineCondition& c, std::uint64_t& clamped);
 void turbofan_rates(const Engine& e, const double* sub, const EngineCondition& c, double* rates);

@@ -1,46 +1,45 @@
 #pragma once
-// The state: one trivially copyable, fixed-size vector with named views, so integrators treat it
-// as a vector and RK4 covers every sub-state. Layout:
-//   [0,3)   r_I      position of the centre of mass in the inertial frame I, m
-//   [3,6)   v_IB_I   velocity of the centre of mass relative to I, in I axes, m/s
-//   [6,10)  q_IB     attitude of B in I, unit quaternion (w, x, y, z)
-//   [10,13) w_IB_B   angular velocity of B relative to I, in B axes, rad/s
-//   [13,70) sub-states, in fixed slots so each subsystem owns its own (no layout negotiation):
-//           [13,29) actuator positions, one per control channel (kActuator + channel)
-//           [29,61) engines, kEngineSlots per engine (kEngine + kEngineSlots * engine + k)
-//           [61,69) fuel mass of each tank, kg (kTank + tank)
-//           [69,70) aerodynamic memory (stall hysteresis)
-//           [70,74) a DAVE-ML model's sampled commands, held just below kTurbulence
-//           A sub-state with zero derivative is held between steps.
-//   [74,80) turbulence of the air mass at the aircraft (kTurbulence), held over a step.
-#include <array>
-#include <type_traits>
+// The state of one aircraft, laid out by its compiled model (fdmkit/model/state_layout.hpp):
+//   x  the continuous states, integrated: the rigid body first,
+//        [0,3)   r_I      position of the centre of mass in the inertial frame I, m
+//        [3,6)   v_IB_I   velocity of the centre of mass relative to I, in I axes, m/s
+//        [6,10)  q_IB     attitude of B in I, unit quaternion (w, x, y, z)
+//        [10,13) w_IB_B   angular velocity of B relative to I, in B axes, rad/s
+//      then only the sub-states the model has (actuators, engines, fuel, stall memory).
+//   d  the discrete values, held over a step and changed only between steps (turbulence samples,
+//      failure latches, sampled control-law outputs). Integrators never touch them.
+// Both are sized once, at the start of a run or an analysis (State(model.layout)); copying one
+// state into another of the same model reuses the storage, so the step allocates nothing.
+#include <cmath>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include "fdmkit/model/state_layout.hpp"
+
 namespace fdmkit {
 
 struct State {
-  static constexpr int kRigid = 13;
-  static constexpr int kSize = 80;
-  static constexpr int kSubStart = kRigid;
-  static constexpr int kMaxSub = kSize - kRigid;
-  // Turbulence velocity (u, v, w, m/s) and rotation (p, q, r, rad/s) of the air mass, body axes:
-  // held over each step (zero derivative), updated by the Simulation between steps.
-  static constexpr int kTurbulence = kSize - 6;
+  static constexpr int kRigid = StateLayout::kRigid;
 
-  static constexpr int kActuator = kSubStart;        // 16 slots
-  static constexpr int kMaxActuators = 16;
-  static constexpr int kEngine = kActuator + kMaxActuators;  // 29
-  static constexpr int kEngineSlots = 4;
-  static constexpr int kMaxEngines = 8;
-  static constexpr int kTank = kEngine + kEngineSlots * kMaxEngines;  // 61
-  static constexpr int kMaxTanks = 8;
-  static constexpr int kAeroMemory = kTank + kMaxTanks;  // 69
-  static constexpr int kNativeSubEnd = kAeroMemory + 1;  // 70: first slot free for DAVE-ML holds
+  std::vector<double> x;
+  std::vector<double> d;
 
-  std::array<double, kSize> x{};
+  // The rigid body alone (no sub-states, no discrete values): what initial_state() builds.
+  State() : x(kRigid, 0.0) {}
+  explicit State(const StateLayout& layout)
+      : x(static_cast<std::size_t>(layout.continuous), 0.0), d(static_cast<std::size_t>(layout.discrete), 0.0) {}
+
+  int size() const { return static_cast<int>(x.size()); }
+  // Grows (or shrinks) to the layout, keeping the rigid body and zeroing what is new.
+  void conform(const StateLayout& layout) {
+    x.resize(static_cast<std::size_t>(layout.continuous), 0.0);
+    d.resize(static_cast<std::size_t>(layout.discrete), 0.0);
+  }
+  bool conforms(const StateLayout& layout) const {
+    return size() == layout.continuous && static_cast<int>(d.size()) == layout.discrete;
+  }
 
   Eigen::Map<Eigen::Vector3d> r_I() { return Eigen::Map<Eigen::Vector3d>(x.data()); }
   Eigen::Map<const Eigen::Vector3d> r_I() const { return Eigen::Map<const Eigen::Vector3d>(x.data()); }
@@ -56,8 +55,6 @@ struct State {
   Eigen::Map<const Eigen::Vector3d> w_IB_B() const {
     return Eigen::Map<const Eigen::Vector3d>(x.data() + 10);
   }
-  double* sub() { return x.data() + kSubStart; }
-  const double* sub() const { return x.data() + kSubStart; }
 
   // Projects the attitude back onto the unit sphere after an integration step.
   void normalize_attitude() {
@@ -72,12 +69,13 @@ struct State {
   bool all_finite() const {
     for (double v : x)
       if (!std::isfinite(v)) return false;
+    for (double v : d)
+      if (!std::isfinite(v)) return false;
     return true;
   }
 };
-static_assert(std::is_trivially_copyable_v<State>);
-static_assert(State::kNativeSubEnd <= State::kTurbulence);
 
-using StateDerivative = State;  // same layout; the quaternion slot holds q-dot
+// The time derivative of the continuous states (x only; d stays empty).
+using StateDerivative = State;
 
 }  // namespace fdmkit

@@ -1,7 +1,8 @@
 #pragma once
-// Sub-states: the slots [State::kSubStart, State::kNativeSubEnd) that hold actuator positions,
-// engine states and the fuel in each tank (layout in state.hpp). Each subsystem owns its slots and
-// gives three pure functions; these entry points call them in a fixed order.
+// Sub-states: the continuous states after the rigid body (actuator positions, engine states, the
+// fuel in each tank, stall memory) and the discrete values (failure latches, held commands), at
+// the offsets model.layout gives them (fdmkit/model/state_layout.hpp). Each subsystem owns its
+// states and gives three pure functions; these entry points call them in a fixed order.
 //   initialize  the value at the start of a run or an analysis (tanks: their initial fuel)
 //   settle      the steady value for given commands and flight condition (an actuator at its
 //               command, an engine spooled to its throttle); trim and runs start from it
@@ -10,7 +11,8 @@
 
 namespace fdmkit {
 
-// Fuel to its initial contents (tanks), everything else left as it is.
+// Sizes x to the model's layout (keeping the rigid body; new values zero) and puts the fuel at its
+// initial contents (tanks), everything else left as it is.
 void initialize_substates(const AircraftModel& model, State& x);
 
 // Actuators and engines to their steady values for `commands` at the state's flight condition.

@@ -10,6 +10,7 @@
 #include "fdmkit/model/aero_model.hpp"
 #include "fdmkit/model/daveml_model.hpp"
 #include "fdmkit/model/engine_model.hpp"
+#include "fdmkit/model/state_layout.hpp"
 
 namespace fdmkit {
 
@@ -32,7 +33,6 @@ struct ReferenceGeometry {
 // A landing-gear contact point: a spring and damper normal to the ground, tyre friction in the
 // ground plane (see docs/aircraft-format.md, [[gear]], and src/dynamics/gear_wrench.cpp).
 enum class BrakeGroup { None, Left, Right };
-inline constexpr int kMaxGear = 12;  // contact points per aircraft (fixed-size outputs, no allocation)
 
 struct GearContact {
   std::string name;
@@ -51,10 +51,9 @@ struct GearContact {
   double friction_speed = 0.05;    // m/s: v_eps of the regularised Coulomb friction tanh(v / v_eps)
 };
 
-// A fuel tank (docs/aircraft-format.md, [[tank]]). Its fuel mass is a state (State::kTank + tank).
+// A fuel tank (docs/aircraft-format.md, [[tank]]). Its fuel mass is a state (layout.tank + tank).
 // The fuel is a uniform box of fixed centroid whose density scales with the contents: its own
 // inertia about the centroid is m (b^2 + c^2) / 12 ... at any fill (no sloshing, no settling).
-inline constexpr int kMaxTanks = 8;  // = State::kMaxTanks
 
 struct FuelTank {
   std::string name;
@@ -64,7 +63,7 @@ struct FuelTank {
   Vec3 size_B = Vec3::Zero();        // box dimensions along body x, y, z (zero: a point mass), m
   // Inertia per kilogram of fuel about the body reference origin (own box + parallel axis), m^2.
   Mat3 unit_inertia_O = Mat3::Zero();
-  std::uint32_t feeds = 0;           // bit e set: this tank feeds engine e
+  std::vector<bool> feeds;           // feeds[e]: this tank feeds engine e
   int priority = 0;                  // an engine draws from its lowest-priority non-empty tanks
 };
 
@@ -99,16 +98,18 @@ struct AircraftModel {
   // a run starts from. Without tanks and point masses it is the file's [mass].
   MassProperties mass;
   MassProperties empty_mass;          // the file's [mass]: the aircraft without fuel and point masses
-  std::vector<FuelTank> tanks;        // at most kMaxTanks
+  std::vector<FuelTank> tanks;
   std::vector<PointMass> point_masses;
   ReferenceGeometry reference;
   AeroModel aero;
   std::vector<Engine> engines;
-  std::vector<GearContact> gear;  // at most kMaxGear
+  std::vector<GearContact> gear;
   ControlLimits limits;
-  std::array<ActuatorSpec, 16> actuators{};  // per control channel (State::kActuator + channel)
+  std::array<ActuatorSpec, 16> actuators{};  // per control channel (layout.actuator[channel])
   // Optional DAVE-ML blocks (control law, aero, propulsion); null for native models.
   std::shared_ptr<const DaveMLModel> daveml;
+  // Offsets, sizes and names of the continuous and discrete states (assign_state_layout()).
+  StateLayout layout;
 };
 
 using AircraftModelPtr = std::shared_ptr<const AircraftModel>;

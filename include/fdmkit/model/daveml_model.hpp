@@ -91,14 +91,11 @@ struct DaveBlock {
 
 struct DaveMLModel {
   // The control law is sampled once per integration step (zero-order hold, as a flight computer
-  // runs): its Controls outputs are held in State::x[held_state_index + k], k over the control
-  // block's Control outputs in order, with zero derivative. -1: evaluated continuously in every
-  // derivative evaluation instead.
-  int held_state_index = -1;
-  // A continuously evaluated law's scheduled commands (the scenario's steps) change only between
-  // steps: their values are held in State::x[held_commands_index + k], k over the control block's
-  // schedules. -1: no schedules, or a per-step law (which samples them with everything else).
-  int held_commands_index = -1;
+  // runs): its Controls outputs are held in the discrete state (StateLayout::daveml_law), k over
+  // the control block's Control outputs in order. false: evaluated continuously in every
+  // derivative evaluation instead, and a continuous law's scheduled commands (the scenario's
+  // steps) are held in the discrete state between steps (StateLayout::daveml_commands).
+  bool sampled_law = false;
   std::optional<DaveBlock> control;     // evaluated first: writes Controls channels
   std::optional<DaveBlock> aero;        // replaces the native aero terms
   std::optional<DaveBlock> propulsion;  // adds to the native engines' thrust

@@ -84,7 +84,7 @@ class SimulationBatch {
   // Advances every run that has not stopped by k steps (stopping early at a stop condition).
   void step(int k);
   // (N, C) row-major: the sampler's channels of every run.
-  void sample(const std::vector<const Channel*>& channels, double* out) const;
+  void sample(const std::vector<Channel>& channels, double* out) const;
 
   const Simulation& sim(std::size_t i) const { return sims_[i]; }
   const Controls& base_controls(std::size_t i) const { return base_[i]; }

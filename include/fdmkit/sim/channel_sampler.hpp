@@ -18,13 +18,13 @@ struct StartPoint {
 StartPoint start_point(const Simulation& sim);
 
 // Writes channels.size() values at the simulation's current time. Allocation-free.
-// `channels` from resolve_channels() (pointers into all_channels()).
-void sample_channels(const std::vector<const Channel*>& channels, const Simulation& sim,
+// `channels` from resolve_channels() for the simulation's model.
+void sample_channels(const std::vector<Channel>& channels, const Simulation& sim,
                      const StartPoint& start, double* out);
 
 // The same for a state, controls and time not (or no longer) held by a Simulation, e.g. the
 // state before the last step when a run ends at the ground.
-void sample_channels_at(const std::vector<const Channel*>& channels, const AircraftModel& model,
+void sample_channels_at(const std::vector<Channel>& channels, const AircraftModel& model,
                         const Environment& env, const State& x, const Controls& u, double t,
                         const StartPoint& start, double* out);
 

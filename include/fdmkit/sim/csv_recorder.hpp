@@ -31,7 +31,7 @@ class CsvRecorder {
   const std::string& path() const { return path_; }
 
  private:
-  std::vector<const Channel*> channels_;
+  std::vector<Channel> channels_;
   std::ofstream csv_;
   std::string path_;
   double out_dt_;

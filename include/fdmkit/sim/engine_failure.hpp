@@ -1,10 +1,11 @@
 #pragma once
 // Engine failures injected from the scenario ([[failure]], docs/scenario-format.md): which engine,
 // what fails, and when (at a time, or when an output channel crosses a value). The simulation
-// checks the triggers after every step and latches the failure in the engine's sub-state.
+// checks the triggers after every step and latches the failure in the engine's discrete state.
 #include <string>
 
 #include "fdmkit/dynamics/propulsion.hpp"
+#include "fdmkit/sim/output_channels.hpp"
 
 namespace fdmkit {
 
@@ -15,7 +16,7 @@ struct EngineFailureSpec {
   EngineFailure kind = EngineFailure::EngineOut;
   FailureTrigger trigger = FailureTrigger::AtTime;
   double time = 0.0;       // s (AtTime)
-  int channel = -1;        // index into all_channels() (Above / Below)
+  Channel channel;         // the channel watched (Above / Below), of the scenario's aircraft
   double value = 0.0;      // the channel's value it must rise above / fall below
   std::string channel_name;
 };

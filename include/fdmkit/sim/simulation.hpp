@@ -11,14 +11,18 @@
 
 namespace fdmkit {
 
-// The rigid-body state at the scenario's initial condition.
+// The rigid-body state at the scenario's initial condition (the rigid body only: a Simulation
+// conforms it to its model's layout).
 State initial_state(const EarthModel& earth, const InitialCondition& ic);
 
 enum class StepStatus { Ok, NonFiniteState, BelowStopAltitude };
 
-// Everything needed to continue a run exactly: the state vector, the step count and the
-// turbulence filters with their random stream. (Adams-Bashforth history restarts on restore.)
+// Everything needed to continue a run exactly: the state (continuous and discrete), the step count
+// and the turbulence filters with their random stream. (Adams-Bashforth history restarts on
+// restore.) `layout_version` ties a saved state to the layout it was saved with.
 struct SimulationSnapshot {
+  static constexpr int kVersion = 2;  // 2: model-owned layout, discrete values apart
+  int version = kVersion;
   State state;
   std::int64_t steps = 0;
   std::optional<TurbulenceState> turbulence;
@@ -36,7 +40,9 @@ class Simulation {
   std::int64_t steps() const { return steps_; }
   double dt() const { return dt_; }
   const State& state() const { return state_; }
-  void set_state(const State& x) { state_ = x; integrator_.reset(); }
+  // A state of this model's layout (State(model().layout) or one taken from state()); a state of
+  // another size is refused (ModelError): its values would land in the wrong places.
+  void set_state(const State& x);
   Controls controls() const { return inputs_.at(time(), base_controls_); }
   void set_base_controls(const Controls& u) { base_controls_ = u; }
   const Controls& base_controls() const { return base_controls_; }
@@ -58,6 +64,8 @@ class Simulation {
 
   // Everything worth logging at the current time.
   Evaluation evaluate_now() const;
+  // The same, evaluated into this simulation's scratch (no allocation): valid until the next call.
+  const Evaluation& evaluation_now() const;
 
  private:
   AircraftModelPtr model_;
@@ -68,6 +76,8 @@ class Simulation {
   State state_;
   Integrator integrator_;
   Workspace ws_;
+  mutable Workspace scratch_;  // evaluations between steps (outputs, turbulence, triggers)
+  State before_;               // the state before the current step (fuel clamp)
   double dt_;
   double stop_alt_;
   double ground_alt_;

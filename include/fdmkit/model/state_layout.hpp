@@ -1,0 +1,64 @@
+#pragma once
+// The state layout a compiled model owns (MuJoCo's nq/nv/na idea): which continuous states it
+// integrates and which discrete values it holds between steps (Drake's idea), each with its offset
+// and boundary name. Decided once by assign_state_layout() at the end of every reader's compile;
+// nothing is reserved for what the model does not have and nothing has a fixed cap.
+//
+// Continuous states (State::x, integrated by every integrator, exactly `continuous` of them):
+//   [0,3) r_I, [3,6) v_IB_I, [6,10) q_IB, [10,13) w_IB_B   the rigid body, always
+//   then, only where the model has them, in this order:
+//   actuator positions     one per control channel with dynamics (time constant or rate limit)
+//   engine states          two per turbofan (power level, reverser) or piston engine (shaft
+//                          speed, blade pitch); none for simple and electric engines
+//   fuel                   one per tank, kg
+//   stall memory           one, where the stall has hysteresis
+// Discrete values (State::d, held over a step, changed only between steps):
+//   turbulence             6 (u, v, w, p, q, r of the air mass, body axes), always first
+//   engine latches         two per engine: the latched failure and the throttle a stuck lever holds
+//   DAVE-ML law outputs    the control law's commands, sampled once per step (a per_step law)
+//   DAVE-ML commands       a continuous law's scheduled commands, held between steps
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fdmkit {
+
+struct AircraftModel;
+
+struct StateLayout {
+  static constexpr int kRigid = 13;
+  static constexpr int kChannels = 16;       // control channels (>= kControlCount)
+  static constexpr int kEngineStates = 2;    // continuous states of an engine that has any
+  static constexpr int kEngineLatches = 2;   // discrete values of every engine
+  static constexpr int kTurbulenceSize = 6;
+
+  int continuous = kRigid;
+  int discrete = kTurbulenceSize;
+
+  std::array<int, kChannels> actuator = none();  // offset in x, or -1 (no dynamics: the command itself)
+  std::vector<int> engine;                // offset in x of engine i's states, or -1
+  std::vector<int> engine_latch;          // offset in d of engine i's latches
+  int tank = -1;                          // offset in x of the first tank's fuel
+  int tanks = 0;
+  int aero_memory = -1;                   // offset in x, or -1
+  int turbulence = 0;                     // offset in d
+  int daveml_law = -1;                    // offset in d of a per_step law's outputs, or -1
+  int daveml_commands = -1;               // offset in d of held scheduled commands, or -1
+
+  std::vector<std::string> continuous_names;  // boundary names with units (state_names in Python)
+  std::vector<std::string> discrete_names;
+
+ private:
+  static constexpr std::array<int, kChannels> none() {
+    std::array<int, kChannels> a{};
+    for (int& v : a) v = -1;
+    return a;
+  }
+};
+// The default layout is the rigid body's alone (a model built by hand before assign_state_layout).
+
+// Decides model.layout from what the model has. Readers call it last; a model copied and changed
+// (a scenario's fuel) keeps its layout as long as its structure is unchanged.
+void assign_state_layout(AircraftModel& model);
+
+}  // namespace fdmkit

@@ -1,0 +1,93 @@
+// The model-owned state layout (include/fdmkit/model/state_layout.hpp): one place decides every
+// offset, so a new subsystem adds its states here and reads them through model.layout.
+#include "fdmkit/model/state_layout.hpp"
+
+#include "fdmkit/dynamics/controls.hpp"
+#include "fdmkit/model/aircraft_model.hpp"
+
+namespace fdmkit {
+namespace {
+
+// Appends n states named by `name(k)` to one of the two vectors; returns the first offset.
+template <class Name>
+int append(int& size, std::vector<std::string>& names, int n, Name name) {
+  const int first = size;
+  for (int k = 0; k < n; ++k) names.push_back(name(k));
+  size += n;
+  return first;
+}
+
+bool has_engine_states(const Engine& e) {
+  return e.type == EngineType::Turbofan || e.type == EngineType::PistonPropeller;
+}
+
+}  // namespace
+
+void assign_state_layout(AircraftModel& model) {
+  StateLayout l;
+  l.continuous_names = {"r_i_x_m",      "r_i_y_m",      "r_i_z_m",     "v_ib_i_x_mps", "v_ib_i_y_mps",
+                        "v_ib_i_z_mps", "q_ib_w",       "q_ib_x",      "q_ib_y",       "q_ib_z",
+                        "w_ib_b_x_radps", "w_ib_b_y_radps", "w_ib_b_z_radps"};
+  l.continuous = StateLayout::kRigid;
+
+  l.actuator.fill(-1);
+  for (int c = 0; c < kControlCount; ++c) {
+    if (!model.actuators[static_cast<std::size_t>(c)].dynamic()) continue;
+    // The channel's own name carries its unit: elevator_rad -> actuator_elevator_rad.
+    l.actuator[static_cast<std::size_t>(c)] =
+        append(l.continuous, l.continuous_names, 1, [&](int) { return "actuator_" + std::string(kControlNames[c]); });
+  }
+
+  const int n_engines = static_cast<int>(model.engines.size());
+  l.engine.assign(static_cast<std::size_t>(n_engines), -1);
+  for (int i = 0; i < n_engines; ++i) {
+    const Engine& e = model.engines[static_cast<std::size_t>(i)];
+    if (!has_engine_states(e)) continue;
+    const std::string p = "engine_" + std::to_string(i) + "_";
+    const bool jet = e.type == EngineType::Turbofan;
+    l.engine[static_cast<std::size_t>(i)] = append(l.continuous, l.continuous_names, StateLayout::kEngineStates, [&](int k) {
+      if (jet) return p + (k == 0 ? "power_level" : "reverser_frac");
+      return p + (k == 0 ? "shaft_speed_radps" : "blade_pitch_rad");
+    });
+  }
+
+  l.tanks = static_cast<int>(model.tanks.size());
+  if (l.tanks > 0)
+    l.tank = append(l.continuous, l.continuous_names, l.tanks,
+                    [&](int k) { return "fuel_" + model.tanks[static_cast<std::size_t>(k)].name + "_kg"; });
+
+  const StallBlend& st = model.aero.stall;
+  const bool daveml_aero = model.daveml && model.daveml->aero;
+  if (st.enabled && st.hysteresis > 0.0 && !daveml_aero)
+    l.aero_memory = append(l.continuous, l.continuous_names, 1, [](int) { return std::string("stall_memory"); });
+
+  // Discrete values.
+  l.discrete = 0;
+  static const char* const kTurbulence[] = {"turb_u_mps", "turb_v_mps", "turb_w_mps",
+                                             "turb_p_radps", "turb_q_radps", "turb_r_radps"};
+  l.turbulence = append(l.discrete, l.discrete_names, StateLayout::kTurbulenceSize,
+                        [](int k) { return std::string(kTurbulence[k]); });
+  l.engine_latch.assign(static_cast<std::size_t>(n_engines), -1);
+  for (int i = 0; i < n_engines; ++i) {
+    const std::string p = "engine_" + std::to_string(i) + "_";
+    l.engine_latch[static_cast<std::size_t>(i)] = append(l.discrete, l.discrete_names, StateLayout::kEngineLatches,
+        [&](int k) { return p + (k == 0 ? "failure" : "held_throttle_frac"); });
+  }
+  if (model.daveml && model.daveml->control) {
+    const DaveBlock& law = *model.daveml->control;
+    if (model.daveml->sampled_law) {
+      int k = 0;
+      std::vector<std::string> names;
+      for (const auto& o : law.outputs)
+        if (o.target == DaveTarget::Control) names.push_back("law_" + std::string(kControlNames[static_cast<std::size_t>(o.control)]));
+      k = static_cast<int>(names.size());
+      l.daveml_law = append(l.discrete, l.discrete_names, k, [&](int j) { return names[static_cast<std::size_t>(j)]; });
+    } else if (!law.schedules.empty()) {
+      l.daveml_commands = append(l.discrete, l.discrete_names, static_cast<int>(law.schedules.size()),
+                                 [](int j) { return "law_command_" + std::to_string(j); });
+    }
+  }
+  model.layout = std::move(l);
+}
+
+}  // namespace fdmkit
