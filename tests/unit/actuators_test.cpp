@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "analysis_test_support.hpp"
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
@@ -22,7 +23,7 @@ using units::kDegToRad;
 AircraftModelPtr aerosonde_with(const std::string& controls, const std::string& derivatives = "") {
   std::string text = testing::read_text(testing::source_dir() + "/aircraft/aerosonde.toml");
   text = testing::replace_line(text, "[controls]", "[controls]\n" + controls);
-  if (!derivatives.empty()) text = testing::replace_line(text, "CD0 =", "CD0 = 0.043\n" + derivatives);
+  if (!derivatives.empty()) text = testing::replace_line(text, "CD_q_per_rad =", "CD_q_per_rad = 0.0\n" + derivatives);
   return compile_aircraft(parse_toml_string(text, "test.toml"), "test.toml");
 }
 
@@ -156,11 +157,11 @@ TEST(Actuators, GearRetractionTakesItsTimeAndTheDragFollowsTheGear) {
     const double t = run_to(sim, after);
     const double gear = 1.0 - t / 4.0;
     EXPECT_NEAR(position(sim, Control::Gear), gear, 1e-12) << t;
-    // CD by hand from the Aerosonde's drag terms: CD0 + CD_alpha alpha + CD_q q_hat (0) +
-    // CD_elevator elevator + CD_gear gear.
+    // CD by hand: the published Aerosonde's (analysis_test_support.hpp: C_Dp + (C_L0 + C_Lalpha
+    // alpha)^2 / (pi e AR) + C_Ddelta_e delta_e; C_Dq = 0) + CD_gear gear.
     const Evaluation ev = sim.evaluate_now();
-    const double cd = 0.043 + 0.03 * ev.air.alpha + 0.0135 * ev.surfaces[Control::Elevator] + 0.02 * gear;
-    EXPECT_NEAR(ev.coefficients[int(Coef::CD)], cd, 1e-12) << t;
+    const double cd = testing::aerosonde::cd(ev.air.alpha, ev.surfaces[Control::Elevator]) + 0.02 * gear;
+    EXPECT_NEAR(ev.coefficients[int(Coef::CD)], cd, 1e-11) << t;
   }
   run_to(sim, 5.0);
   EXPECT_NEAR(position(sim, Control::Gear), 0.0, 1e-7);

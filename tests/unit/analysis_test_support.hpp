@@ -31,9 +31,13 @@ inline Environment flat_environment(double g, double rho0 = 0.0) {
 // Beard & McLain's Aerosonde (aerosonde.md), rates zero.
 namespace aerosonde {
 inline constexpr double kMass = 11.0, kS = 0.55, kG = 9.81, kRho = 1.2682;
-inline constexpr double kCL0 = 0.23, kCLa = 5.61, kCLde = 0.13, kCD0 = 0.043, kCDa = 0.03, kCDde = 0.0135;
+inline constexpr double kCL0 = 0.23, kCLa = 5.61, kCLde = 0.13, kCDp = 0.0, kCDde = 0.0135;
 inline constexpr double kCm0 = 0.0135, kCma = -2.74, kCmde = -0.99, kM = 50.0, kAlpha0 = 0.47;
-inline constexpr double kChord = 0.18994;
+inline constexpr double kChord = 0.18994, kSpan = 2.8956, kOswald = 0.9;
+// Induced-drag factor of the parabolic polar: 1 / (pi e AR), AR = b^2 / S.
+inline constexpr double kInduced = 1.0 / (std::numbers::pi * kOswald * kSpan * kSpan / kS);
+// Motor constants: 145 rpm per volt as V s/rad, KQ = KV.
+inline constexpr double kKV = 60.0 / (2.0 * std::numbers::pi * 145.0);
 
 inline double sigma(double a) {
   const double e1 = std::exp(-kM * (a - kAlpha0)), e2 = std::exp(kM * (a + kAlpha0));
@@ -44,12 +48,16 @@ inline double cl(double a, double de) {
   const double plate = 2.0 * (a >= 0 ? 1.0 : -1.0) * std::sin(a) * std::sin(a) * std::cos(a);
   return (1.0 - s) * (kCL0 + kCLa * a) + s * plate + kCLde * de;
 }
-// The aircraft file uses the linear drag form C_D0 + C_Dalpha alpha + C_Ddelta_e delta_e.
-inline double cd(double a, double de) { return kCD0 + kCDa * a + kCDde * de; }
+// The authors' parabolic polar (book ch. 4, mavsim): C_Dp + (C_L0 + C_Lalpha alpha)^2 / (pi e AR),
+// the attached linear lift squared (no elevator lift, no stall blend), plus C_Ddelta_e delta_e.
+inline double cd(double a, double de) {
+  const double cl_lin = kCL0 + kCLa * a;
+  return kCDp + kInduced * cl_lin * cl_lin + kCDde * de;
+}
 
 // Thrust of the motor and propeller (aerosonde.md, "Propulsion").
-// KV defaults to the value aerosonde.md states (60 / (2 pi 145) rounded to 0.065856).
-inline double thrust(double rho, double va, double throttle, double KV = 0.065856) {
+// KV defaults to 60 / (2 pi 145), the value aerosonde.md derives.
+inline double thrust(double rho, double va, double throttle, double KV = kKV) {
   constexpr double pi = std::numbers::pi;
   const double D = 0.508, KQ = KV, R = 0.042, i0 = 1.5;
   const double CT0 = 0.09357, CT1 = -0.06044, CT2 = -0.1079;

@@ -84,7 +84,7 @@ TEST_F(PerformanceAircraftCli, AerosondeGlideScenarioEndsOnTheSteadyGlide) {
   }
   const double cd = as::cd(lo, de_of(lo));
   const double gamma = -std::atan(cd / 0.6);
-  // Phugoid damped over the five minutes of glide; the thickening air leaves a 1e-3 g deceleration.
+  // Phugoid damped over the half hour of glide (L/D about 90); the thickening air leaves a 1e-3 g deceleration.
   EXPECT_NEAR(double(j["summary"]["final"]["gamma_deg"]) * M_PI / 180, gamma, 2e-3);
   EXPECT_TRUE(j["summary"]["reached_stop_altitude"]);
   EXPECT_NEAR(double(j["summary"]["final"]["alt_m"]), 0.0, 1e-6);

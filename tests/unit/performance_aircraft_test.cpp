@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "analysis_test_support.hpp"
+#include "support/bundled_files.hpp"
 #include "fdmkit/analysis/performance/aircraft_performance.hpp"
 #include "fdmkit/analysis/performance/range_endurance.hpp"
 #include "fdmkit/analysis/performance/steady_flight.hpp"
@@ -41,7 +42,7 @@ struct HandTrim {
 };
 HandTrim hand_trim(double cl) {
   auto de_of = [](double a) { return -(as::kCm0 + as::kCma * a) / as::kCmde; };
-  double lo = -0.3, hi = 0.19;  // below the elevator limit (about 0.194 rad)
+  double lo = -0.3, hi = 0.2;  // just past the elevator limit (0.194 rad), far below the stall (0.47)
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
     (as::cl(mid, de_of(mid)) < cl ? lo : hi) = mid;
@@ -56,14 +57,59 @@ TEST(PerformanceAircraft, AerosondeDragPolarIsTheTrimmedPublishedOne) {
     const HandTrim t = hand_trim(cl);
     const double cd = m.drag_coefficient(cl, 20.0, 1000.0);
     EXPECT_NEAR(cd, t.cd, 1e-8) << "CL " << cl;
-    // Against the untrimmed polar (elevator at zero: alpha = (CL - CL0) / CLa, CD = CD0 + CDa
-    // alpha) the difference is the trimmed elevator's own drag CDde de plus the drag of the
-    // angle-of-attack change -CLde de / CLa it causes: bounded by |de| (CDde + CDa CLde / CLa).
-    const double untrimmed = as::kCD0 + as::kCDa * (cl - as::kCL0) / as::kCLa;
-    const double band = std::abs(t.de) * (as::kCDde + as::kCDa * as::kCLde / as::kCLa);
-    EXPECT_LE(std::abs(cd - untrimmed), band * (1 + 1e-6) + 1e-9) << "CL " << cl;
-    EXPECT_GT(std::abs(cd - untrimmed), 0.5 * band) << "the elevator's contribution is visible at CL " << cl;
+    // Against the untrimmed polar (elevator at zero: CL0 + CLa alpha = CL, CD = CDp + k CL^2) the
+    // difference is the trimmed elevator's own drag CDde de plus the induced drag of the lift it
+    // takes from the wing, CL0 + CLa alpha = CL - CLde de (blend below 1e-6 here).
+    const double untrimmed = as::kCDp + as::kInduced * cl * cl;
+    const double wing = cl - as::kCLde * t.de;
+    const double diff = as::kCDde * t.de + as::kInduced * (wing * wing - cl * cl);
+    EXPECT_NEAR(cd - untrimmed, diff, 1e-7) << "CL " << cl;
+    EXPECT_GT(std::abs(diff), 1e-4) << "the elevator's contribution is visible at CL " << cl;
   }
+}
+
+// Least squares CD = cd0 + k CL^2 over the nodes of the tabulated polar with CL >= 0 (241 nodes
+// uniformly from CLmin to CLmax, docs/performance.md), of a polar given as a function.
+template <class F>
+std::pair<double, double> parabola_fit(double cl_min, double cl_max, F cd_of) {
+  double s0 = 0, s2 = 0, s4 = 0, sd = 0, sd2 = 0;
+  for (int j = 0; j < 241; ++j) {
+    const double cl = cl_min + j * (cl_max - cl_min) / 240.0;
+    if (cl < 0) continue;
+    const double x = cl * cl, d = cd_of(cl);
+    s0 += 1; s2 += x; s4 += x * x; sd += d; sd2 += d * x;
+  }
+  const double det = s0 * s4 - s2 * s2;
+  return {(sd * s4 - s2 * sd2) / det, (s0 * sd2 - s2 * sd) / det};
+}
+
+TEST(PerformanceAircraft, AerosondeParabolicFitHasAPositiveK) {
+  // The published polar rises with CL: the fitted k is positive (the linear drag form gave
+  // k = -0.00105), and it is the least-squares parabola through the hand-trimmed published polar.
+  // It is not 1/(pi e AR) = 0.0232: trimmed, CD = k (CL - CLde de)^2 + CDde de with de linear in
+  // CL, and the elevator's drag, linear in CL, tilts the best parabola CD0 + k CL^2 (to 0.0205).
+  const AircraftPerformanceInfo& info = aerosonde_perf().info;
+  const auto [cd0, k] = parabola_fit(info.cl_min_model, info.cl_max_model, [](double cl) { return hand_trim(cl).cd; });
+  EXPECT_GT(info.k_fit, 0.0);
+  EXPECT_NEAR(info.k_fit, k, 1e-6 * k);
+  EXPECT_NEAR(info.cd0_fit, cd0, 1e-8);
+  EXPECT_GT(info.k_fit, 0.8 * as::kInduced);
+}
+
+TEST(PerformanceAircraft, ParabolicFitOfThePublishedPolarWithoutElevatorForcesIsOneOverPiEAR) {
+  // Without the elevator's lift and drag the trimmed polar is the published one itself,
+  // C_Dp + k CL^2 with k = 1 / (pi e AR) (e = 0.9 and the file's span and area): the fit recovers it.
+  std::string text = fdmkit::testing::read_text(kSourceDir + "/aircraft/aerosonde.toml");
+  text = fdmkit::testing::replace_line(text, "CL_elevator_per_rad", "", true);
+  text = fdmkit::testing::replace_line(text, "CD_elevator_per_rad", "", true);
+  const toml::table t = parse_toml_string(text, "no_elevator_forces.toml");
+  const AircraftModelPtr a = compile_aircraft(t, "no_elevator_forces.toml");
+  const AircraftPerformance p = performance_from_aircraft(a, Atmosphere(), read_performance_section(t, "x.toml"));
+  const double ar = a->reference.span * a->reference.span / a->reference.area;
+  const double k = 1.0 / (M_PI * as::kOswald * ar);
+  EXPECT_GT(p.info.k_fit, 0.0);
+  EXPECT_NEAR(p.info.k_fit, k, 1e-4 * k);  // the stall blend below CLmax 1.25 is ~1e-6
+  EXPECT_NEAR(p.info.cd0_fit, as::kCDp, 1e-6);
 }
 
 TEST(PerformanceAircraft, AerosondeStallSpeedFromTheElevatorLimitedTrimmedCLmax) {
@@ -92,10 +138,10 @@ TEST(PerformanceAircraft, AerosondeThrustAvailableIsThePublishedPropellerAtFullT
   for (double h : {0.0, 1000.0, 3000.0}) {
     const double rho = atm.at_geometric(h).density;
     for (double v : {0.0, 10.0, 20.0, 30.0, 40.0}) {
-      // KV = KQ = 60 / (2 pi 145) V s/rad, to the 0.0658561 the aircraft file writes (aerosonde.md
-      // rounds it to 0.065856; near zero thrust at 40 m/s that rounding alone moves T by 2e-5 relative).
-      const double t = as::thrust(rho, v, 1.0, 0.0658561);
-      EXPECT_NEAR(m.thrust_available_n(v, h, rho), t, 1e-9 * std::abs(t) + 1e-12) << v << " m/s, " << h << " m";
+      // KV = KQ = 60 / (2 pi 145) V s/rad exactly; the file writes it to 10 digits (relative 1e-11;
+      // near zero thrust, at 40 m/s, a 1e-7 error in KV moves T by 1e-6 N).
+      const double t = as::thrust(rho, v, 1.0);
+      EXPECT_NEAR(m.thrust_available_n(v, h, rho), t, 1e-8 * std::abs(t) + 1e-7) << v << " m/s, " << h << " m";
     }
   }
   EXPECT_FALSE(m.has_fuel_consumption());

@@ -23,7 +23,7 @@ TEST(ElectricPropeller, SpeedBalancesMotorAndPropellerTorque) {
   const Engine& e = m->engines.at(0);
   ASSERT_EQ(e.type, EngineType::ElectricPropeller);
   // The reference's numbers (aerosonde.md).
-  const double D = 0.508, KV = 0.0658561, KQ = KV,  // 60 / (2 pi 145) to the file's 7 digits
+  const double D = 0.508, KV = 60.0 / (2.0 * kPi * 145.0), KQ = KV,  // 145 rpm per volt (aerosonde.md)
                R = 0.042, i0 = 1.5, Vmax = 44.4;
   const double CT0 = 0.09357, CT1 = -0.06044, CT2 = -0.1079, CQ0 = 0.005230, CQ1 = 0.004970, CQ2 = -0.01664;
   for (const double Va : {0.0, 15.0, 25.0, 35.0}) {

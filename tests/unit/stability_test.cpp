@@ -21,18 +21,19 @@ TEST(Stability, AerosondeNeutralPointTwoWays) {
   const Environment env = flat_environment(as::kG, as::kRho);
   const StabilityReport r = static_stability(*m, env, 25.0, 0.0);
   const double a = r.trim_alpha_rad, c = as::kChord;
-  // Normal force CN = CL cos(a) + CD sin(a) of the linear model (the stall blend is ~1e-9 here).
-  const double cl = as::kCL0 + as::kCLa * a, cd = as::kCD0 + as::kCDa * a;
-  const double cn_alpha = as::kCLa * std::cos(a) - cl * std::sin(a) + as::kCDa * std::sin(a) + cd * std::cos(a);
-  const double x_np = c * as::kCma / cn_alpha;  // reference point = CG = body origin
+  // Normal force CN = CL cos(a) + CD sin(a) of the published model, elevator at zero as the
+  // derivatives are taken (the stall blend is ~1e-9 here); CD = k (CL0 + CLa a)^2.
+  const double cl = as::kCL0 + as::kCLa * a, cd = as::cd(a, 0.0), cd_alpha = 2.0 * as::kInduced * cl * as::kCLa;
+  const double cn_alpha = as::kCLa * std::cos(a) - cl * std::sin(a) + cd_alpha * std::sin(a) + cd * std::cos(a);
+  const double x_np = c * as::kCma / cn_alpha;  // where Cm_alpha vanishes; reference point = CG = body origin
   ASSERT_TRUE(r.derivatives.valid);
   EXPECT_NEAR(r.derivatives.cm_alpha, as::kCma, 1e-6);
   EXPECT_NEAR(r.derivatives.cn_alpha, cn_alpha, 1e-6);
   EXPECT_NEAR(r.derivatives.neutral_point_x_m, x_np, 1e-6 * c);
   EXPECT_NEAR(r.derivatives.static_margin, -x_np / c, 1e-6);
   // Flight test: lines of elevator against CL; their slopes fall linearly with the CG moving aft
-  // and vanish at the neutral point. CL spans 0.35..0.70 here, so alpha (and CN_alpha) vary a
-  // little along each line: agreement to a few thousandths of the chord.
+  // and vanish where Cm_alpha does (x_np above). CL spans 0.35..0.70 here, so alpha (and
+  // CN_alpha) vary a little along each line: agreement to a few thousandths of the chord.
   ASSERT_TRUE(r.flight_test_valid);
   ASSERT_EQ(r.lines.size(), 5u);
   for (const auto& l : r.lines) EXPECT_GE(l.points.size(), 3u);
