@@ -23,14 +23,27 @@ std::string show(TrimVar v, double value) {
   return fmt::format("{:.2f} deg", units::to_deg(value));
 }
 
-// Total thrust (native engines and any DAVE-ML propulsion) at the trim point with a throttle.
+// Total thrust (native engines and any DAVE-ML propulsion) along body x at the trim point with a
+// throttle, signed: a propeller past its zero-thrust advance ratio windmills and pulls back.
 double thrust_at(const TrimProblem& P, const TrimProblem::VarArray& v, double throttle) {
   TrimProblem::VarArray w = v;
   w[int(TrimVar::Throttle)] = throttle;
   Eigen::VectorXd r;
   Evaluation ev;
   P.residuals(w, r, &ev);
-  return ev.f_thrust_B.norm();
+  return ev.f_thrust_B.x();
+}
+
+// The thrust shortfall (or excess) in words: both thrusts at the same point, each with its throttle.
+std::string thrust_message(bool insufficient, double t_need, double throttle_need, double t_lim, double limit) {
+  std::string s = fmt::format("thrust is {}: needs {:.1f} N, {} {:.1f} N at the throttle limit {:.3f} "
+                              "(throttle {:.3f} would give {:.1f} N; thrust along body x at the trim point)",
+                              insufficient ? "insufficient" : "excessive", t_need,
+                              insufficient ? "max available" : "the least available is", t_lim, limit,
+                              throttle_need, t_need);
+  if (insufficient && t_lim < 0.0)
+    s += "; at this airspeed the propeller windmills (negative thrust) even at full throttle";
+  return s;
 }
 
 void fill(const TrimProblem& P, const TrimProblem::VarArray& v, int iterations, TrimResult& res) {
@@ -126,17 +139,8 @@ void diagnose(const TrimProblem& P, const TrimProblem::VarArray& start, double a
       if (var == TrimVar::Throttle) {
         const double t_need = thrust_at(P, v, need);
         const double t_lim = thrust_at(P, v, above ? hi[i] : lo[i]);
-        if (above) {
-          why.insert(why.begin(), fmt::format("thrust is insufficient: needs {:.1f} N, max available {:.1f} N "
-                                              "(throttle would have to be {:.3f}, the limit is {:.3f})",
-                                              t_need, t_lim, need, hi[i]));
-          kind = TrimFailure::ThrustInsufficient;
-        } else {
-          why.insert(why.begin(), fmt::format("thrust is excessive: needs {:.1f} N, the least available is {:.1f} N "
-                                              "(throttle would have to be {:.3f}, the limit is {:.3f})",
-                                              t_need, t_lim, need, lo[i]));
-          kind = TrimFailure::ThrustExcessive;
-        }
+        why.insert(why.begin(), thrust_message(above, t_need, need, t_lim, above ? hi[i] : lo[i]));
+        kind = above ? TrimFailure::ThrustInsufficient : TrimFailure::ThrustExcessive;
       } else {
         why.push_back(fmt::format("{} is saturated at its {} limit {}: the trim needs {}", detail::trim_var_name(var),
                                   above ? "upper" : "lower", show(var, above ? hi[i] : lo[i]), show(var, need)));

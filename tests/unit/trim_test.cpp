@@ -248,6 +248,42 @@ TEST(TrimFailure, ThrustInsufficient) {
   EXPECT_LT(need, W * std::sin(deg(30.0)) + 0.5 * as::kRho * 625.0 * as::kS * 0.2);
 }
 
+// The numbers of a "thrust is insufficient" message, parsed; false if it does not read so.
+struct ThrustShortfall {
+  double need = 0, available = 0, limit = 0, throttle = 0, at_throttle = 0;
+};
+bool parse_shortfall(const std::string& reason, ThrustShortfall& s) {
+  return std::sscanf(reason.c_str(),
+                     "thrust is insufficient: needs %lf N, max available %lf N at the throttle limit %lf "
+                     "(throttle %lf would give %lf N",
+                     &s.need, &s.available, &s.limit, &s.throttle, &s.at_throttle) == 5;
+}
+
+TEST(TrimFailure, ThrustShortfallMessageAgreesWithThePropellerModel) {
+  // Level flight too fast for the motor: each thrust the message names is the published
+  // propeller's (aerosonde.md, coded independently) at the airspeed and the throttle it names,
+  // and the needed one exceeds the available one. At 80 m/s the propeller windmills at full
+  // throttle (T < 0); at 40-45 m/s it is near its zero-thrust advance ratio, where thrust grows
+  // much faster than the throttle.
+  const Environment env = flat_environment(as::kG, as::kRho);
+  for (double v : {40.0, 45.0, 80.0}) {
+    const TrimResult t = solve_trim(*aerosonde(), env, level(v));
+    ASSERT_FALSE(t.converged) << v;
+    ASSERT_EQ(t.failure, TrimFailure::ThrustInsufficient) << t.reason;
+    ThrustShortfall s;
+    ASSERT_TRUE(parse_shortfall(t.reason, s)) << t.reason;
+    EXPECT_GT(s.need, s.available) << t.reason;
+    EXPECT_GT(s.throttle, s.limit) << t.reason;
+    EXPECT_EQ(s.limit, 1.0);
+    EXPECT_EQ(s.at_throttle, s.need) << t.reason;
+    // Printed to 0.1 N and 0.001 of throttle: the model's slope dT/dthrottle sets the band.
+    const double slope = (as::thrust(as::kRho, v, s.throttle + 1e-4) - as::thrust(as::kRho, v, s.throttle - 1e-4)) / 2e-4;
+    EXPECT_NEAR(s.need, as::thrust(as::kRho, v, s.throttle), 0.051 + 0.0005 * std::abs(slope)) << t.reason;
+    EXPECT_NEAR(s.available, as::thrust(as::kRho, v, 1.0), 0.051) << t.reason;
+    EXPECT_EQ(t.reason.find("windmills") != std::string::npos, s.available < 0) << t.reason;
+  }
+}
+
 TEST(TrimFailure, EquationNotZeroedWithAFixedElevator) {
   // With the elevator held at zero only one speed (about 35 m/s) balances the pitching moment.
   const Environment env = flat_environment(as::kG, as::kRho);
