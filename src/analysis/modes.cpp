@@ -16,6 +16,37 @@ namespace {
 
 using cd = std::complex<double>;
 
+// |lambda| below this times the balanced matrix's norm is zero: 70 sqrt(eps), far above the split
+// of a double root by round-off and far below flight modes. The bundled aircraft's balanced norms
+// are 4 (737) to 30 (Aerosonde), so zero is below 4e-6 .. 3e-5 /s; their slowest modes are above
+// 6.7e-4 /s (the Aerosonde's altitude mode).
+constexpr double kZeroRootRelTol = 1e-6;
+
+// Infinity norm of A after diagonal balancing (Parlett & Reinsch, powers of 2): the similarity
+// keeps the eigenvalues but removes the scale of the state units (m against rad), so the norm
+// measures the dynamics, not that u0 = 230 m/s multiplies theta in alt'.
+double balanced_norm(Eigen::MatrixXd B) {
+  const int n = static_cast<int>(B.rows());
+  for (bool changed = true, first = true; changed || first; first = false) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      const double c = B.col(i).cwiseAbs().sum() - std::abs(B(i, i));
+      const double r = B.row(i).cwiseAbs().sum() - std::abs(B(i, i));
+      if (!(c > 0.0 && r > 0.0)) continue;
+      double f = 1.0;
+      const double target = std::sqrt(r / c);
+      while (f < target / 2.0) f *= 2.0;
+      while (f > 2.0 * target) f /= 2.0;
+      if (f != 1.0 && (c * f + r / f) < 0.95 * (c + r)) {
+        B.col(i) *= f;
+        B.row(i) /= f;
+        changed = true;
+      }
+    }
+  }
+  return B.cwiseAbs().rowwise().sum().maxCoeff();
+}
+
 enum class Group { Longitudinal, Lateral, Other };
 
 Group group_of(const std::string& s) {
@@ -79,8 +110,10 @@ std::vector<Mode> modes(const LinearModel& m) {
     const Eigen::VectorXcd lam = es.eigenvalues();
     const Eigen::MatrixXcd R = es.eigenvectors();
     const Eigen::MatrixXcd L = R.inverse();  // rows: left eigenvectors
-    const double spectral = lam.cwiseAbs().maxCoeff();
-    const double zero_tol = 1e-9 * std::max(1.0, spectral);
+    // A multiple root at zero (a Jordan block) is split by round-off: an error e |A| in the
+    // matrix moves a double root by about sqrt(e) |A| (2e-8 |A| at machine precision, more from
+    // a finite-difference Jacobian). So "zero" is judged against the matrix, not against 1.
+    const double zero_tol = kZeroRootRelTol * std::max(1.0, balanced_norm(Ar));
 
     struct Raw {
       Mode mode;
@@ -89,8 +122,11 @@ std::vector<Mode> modes(const LinearModel& m) {
     };
     std::vector<Raw> raw;
     for (int i = 0; i < r; ++i) {
-      const cd l = lam[i];
-      if (l.imag() < 0.0) continue;  // EigenSolver gives exact conjugate pairs; keep Im > 0
+      // A root within round-off of zero is a zero (each member of a split pair counts once, so a
+      // double root gives two neutral modes whichever way it split).
+      const bool zero = std::abs(lam[i]) < zero_tol;
+      const cd l = zero ? cd(0.0, 0.0) : lam[i];
+      if (!zero && l.imag() < 0.0) continue;  // EigenSolver gives exact conjugate pairs; keep Im > 0
       Raw w;
       set_timing(w.mode, l);
       // Participation factors |r_k l_k| (scale-free), normalised to sum 1.
@@ -113,14 +149,7 @@ std::vector<Mode> modes(const LinearModel& m) {
         const cd ratio = std::abs(R(top, i)) > 0.0 ? R(k, i) / R(top, i) : cd(1.0);
         w.mode.dominant_states.push_back({m.state_names[keep[k]], w.part[k], std::arg(ratio) * 180.0 / std::numbers::pi});
       }
-      if (std::abs(l) < zero_tol) {  // round-off about zero: no meaningful times
-        w.mode.kind = "neutral";
-        w.mode.period_s.reset();
-        w.mode.time_to_half_s.reset();
-        w.mode.time_to_double_s.reset();
-        w.mode.time_constant_s.reset();
-        w.mode.damping_ratio = 0.0;
-      }
+      if (zero) w.mode.kind = "neutral";  // set_timing(0) gave no period and no times
       raw.push_back(std::move(w));
     }
     auto part_of = [&](const Raw& w, const char* name) {

@@ -98,5 +98,65 @@ TEST(Modes, AltitudeModeAndOverdampedShortPeriod) {
   EXPECT_EQ(find(ms, "phugoid").oscillatory, true);
 }
 
+// A lateral model without roll damping (a DATCOM import missing Cl_p): phi' = p and p' = -d phi
+// with d at round-off level, beside a Dutch roll in (v, r). The (p, phi) block has the double root
+// +-sqrt(-d), zero: d = 4.7e-16 splits it to +-2.2e-8 i, the "Dutch roll of period 2.9e8 s".
+// The states are mixed by a fixed similarity T (eigenvalues unchanged) so that the eigensolver
+// cannot deflate the block exactly and adds its own round-off split. Whatever the split and the
+// matrix's scale, the double root is two neutral modes, and the one Dutch roll is the real one.
+TEST(Modes, ADoubleRootAtZeroSplitByRoundOffIsNeutralAtAnyScale) {
+  Eigen::Matrix4d T;
+  T << 1.0, 0.3, -0.2, 0.1,  //
+      0.2, 1.0, 0.4, -0.3,   //
+      -0.1, 0.25, 1.0, 0.2,  //
+      0.3, -0.2, 0.1, 1.0;
+  for (double scale : {1.0, 100.0}) {
+    for (double d : {4.7e-16, -4.7e-16, 0.0}) {
+      LinearModel m;
+      m.state_names = {"v_mps", "p_radps", "r_radps", "phi_rad"};
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4);
+      oscillator(A, 0, 2, 2.4, 0.2, 0.02);  // Dutch roll: sideslip and yaw rate
+      A(1, 0) = -0.3;                       // p' from the sideslip (dihedral), no Cl_p
+      A(1, 3) = -d;
+      A(3, 1) = 1.0;
+      m.A = scale * (T * A * T.inverse());
+      const std::vector<Mode> ms = modes(m);
+      int dutch = 0, neutral = 0;
+      for (const Mode& md : ms) {
+        if (md.kind == "dutch_roll") {
+          ++dutch;
+          EXPECT_NEAR(md.natural_frequency_radps, 2.4 * scale, 1e-9 * scale) << scale << " " << d;
+          EXPECT_NEAR(md.damping_ratio, 0.2, 1e-9) << scale << " " << d;
+        }
+        if (md.kind == "neutral") {
+          ++neutral;
+          EXPECT_EQ(md.eigenvalue, std::complex<double>(0.0, 0.0));
+          EXPECT_FALSE(md.period_s || md.time_constant_s || md.time_to_half_s || md.time_to_double_s);
+        }
+        if (md.period_s) EXPECT_LT(*md.period_s, 1e3) << md.kind << " at scale " << scale << ", d " << d;
+      }
+      EXPECT_EQ(dutch, 1) << scale << " " << d;
+      EXPECT_EQ(neutral, 2) << scale << " " << d;
+    }
+  }
+}
+
+TEST(Modes, ASlowSpiralOnALargeMatrixIsStillASpiral) {
+  // The zero test scales with the matrix but stays far below real modes: a spiral with a
+  // 2000 s time constant beside a fast roll (-40 /s) and Dutch roll is named a spiral.
+  LinearModel m;
+  m.state_names = {"v_mps", "p_radps", "r_radps", "phi_rad"};
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4);
+  oscillator(A, 0, 2, 2.4, 0.2, 0.02);
+  A(1, 1) = -40.0;
+  A(3, 1) = 1.0;
+  A(3, 3) = -1.0 / 2000.0;
+  m.A = A;
+  const Mode& spiral = find(modes(m), "spiral");
+  EXPECT_NEAR(spiral.eigenvalue.real(), -1.0 / 2000.0, 1e-12);
+  ASSERT_TRUE(spiral.time_constant_s);
+  EXPECT_NEAR(*spiral.time_constant_s, 2000.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace fdmkit
