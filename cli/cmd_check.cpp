@@ -5,8 +5,9 @@
 
 #include "cli_util.hpp"
 #include "command_registry.hpp"
-#include "fdmkit/analysis/static_derivatives.hpp"
+#include "fdmkit/analysis/plausibility.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
+#include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/model/dave_program.hpp"
 
 namespace fdmkit::cli {
@@ -38,11 +39,52 @@ std::vector<DaveBlockSummary> dave_blocks(const AircraftModel& m) {
   return out;
 }
 
+// Where a warning's quantity is written in the file: the first key of [aero.derivatives] (or
+// [mass]) that starts with its name, e.g. Cm_q -> Cm_q_per_rad. Empty key and line 0 if none.
+struct KeyLine {
+  std::string key;
+  int line = 0;
+};
+
+KeyLine key_of(const std::string& file, const std::string& quantity) {
+  std::string section = "derivatives", prefix;
+  if (quantity == "static_margin") prefix = "Cm_alpha_per_";
+  else if (quantity == "inertia") section = "mass", prefix = "izz_";
+  else if (quantity == "Cm_q" || quantity == "Cl_p" || quantity == "Cn_r" || quantity == "Cn_beta") prefix = quantity + "_per_";
+  else return {};
+  try {
+    const toml::table t = parse_toml_file(file);
+    const toml::table* sec = section == "mass" ? t["mass"].as_table() : t["aero"]["derivatives"].as_table();
+    if (!sec) return {};
+    const std::string path = section == "mass" ? "mass." : "aero.derivatives.";  // as errors name keys
+    for (const auto& [k, node] : *sec)
+      if (k.str().rfind(prefix, 0) == 0) return {path + std::string(k.str()), static_cast<int>(node.source().begin.line)};
+  } catch (const std::exception&) {  // not TOML (the model loaded from elsewhere): no line
+  }
+  return {};
+}
+
+// A warning as fdmkit's errors read: file:line: key '...': what is wrong.
+std::string warning_text(const std::string& file, const PlausibilityWarning& w, const KeyLine& at) {
+  std::string s = file;
+  if (at.line > 0) s += ":" + std::to_string(at.line);
+  if (!at.key.empty()) s += ": key '" + at.key + "'";
+  return s + ": " + w.message;
+}
+
 void check_command(const CheckArgs& a) {
   const AircraftModelPtr m = load_aircraft(a.file);
   const auto& mp = m->mass;
   const auto& r = m->reference;
-  const StaticDerivatives sd = static_derivatives(*m);
+  const PlausibilityReport plaus = check_plausibility(*m);
+  const StaticDerivatives& sd = plaus.statics;
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const auto& w : plaus.warnings) {
+    const KeyLine at = key_of(a.file, w.quantity);
+    const std::string text = warning_text(a.file, w, at);
+    std::cerr << "fdmkit: warning: " << text << "\n";
+    warnings.push_back({{"quantity", w.quantity}, {"key", at.key}, {"line", at.line}, {"message", text}});
+  }
   const double AR = r.span > 0 ? r.span * r.span / r.area : 0.0;
   if (a.json) {
     nlohmann::json j;
@@ -78,10 +120,16 @@ void check_command(const CheckArgs& a) {
     }
     j["cl_alpha_per_rad"] = sd.cl_alpha;
     j["cm_alpha_per_rad"] = sd.cm_alpha;
+    j["cn_alpha_per_rad"] = sd.cn_alpha;
     if (sd.valid) {
-      j["static_margin_frac_chord"] = sd.static_margin;
+      j["static_margin_frac_chord"] = sd.static_margin;  // -Cm_alpha / CL_alpha = -dCm/dCL
       j["neutral_point_x_m"] = sd.neutral_point_x_m;
     }
+    j["cm_q_per_rad"] = plaus.cm_q;
+    j["cl_p_per_rad"] = plaus.cl_p;
+    j["cn_r_per_rad"] = plaus.cn_r;
+    j["cn_beta_per_rad"] = plaus.cn_beta;
+    j["warnings"] = warnings;
     print_json(j);
     return;
   }
@@ -118,10 +166,13 @@ void check_command(const CheckArgs& a) {
   }
   std::cout << fmt::format("  lift slope      CL_alpha = {:.4f} /rad (alpha 0, Mach 0.2, sea level)\n", sd.cl_alpha);
   if (sd.valid)
-    std::cout << fmt::format("  static margin   {:.3f} chords (Cm_alpha {:.4f} /rad), neutral point x = {:.4g} m\n",
+    std::cout << fmt::format("  static margin   h_n - h = -Cm_alpha / CL_alpha = {:.3f} chords (Cm_alpha {:.4f} /rad), "
+                             "neutral point x = {:.4g} m\n",
                              sd.static_margin, sd.cm_alpha, sd.neutral_point_x_m);
   else
     std::cout << "  static margin   not defined (no lift slope or no chord)\n";
+  if (!plaus.warnings.empty())
+    std::cout << fmt::format("  warnings        {} (printed to stderr)\n", plaus.warnings.size());
 }
 
 const RegisterCommand reg{"check", [](CLI::App& app) {

@@ -42,8 +42,8 @@ void run(const Args& a) {
     fmt::print("\nStatic derivatives about the CG (x = {:.4f} m) at the trim alpha\n", m->mass.cg_B.x());
     fmt::print("  CL_alpha {:.4f} /rad, CN_alpha {:.4f} /rad, Cm_alpha {:.4f} /rad\n", d.cl_alpha, d.cn_alpha, d.cm_alpha);
     if (d.valid)
-      fmt::print("  neutral point x = {:.4f} m, static margin -Cm_alpha / CN_alpha = {:.4f} chord\n", d.neutral_point_x_m,
-                 d.static_margin);
+      fmt::print("  static margin h_n - h = -dCm/dCL = -Cm_alpha / CL_alpha = {:.4f} chord, neutral point x = {:.4f} m\n",
+                 d.static_margin, d.neutral_point_x_m);
     fmt::print("\nFlight-test method: elevator to trim against CL = W / (qbar S)\n");
     fmt::print("  {:>10} {:>12} {:>16}   {}\n", "cg_x_m", "aft_frac_c", "dde/dCL_deg", "CL: elevator_deg");
     for (const auto& l : r.lines) {
@@ -52,7 +52,7 @@ void run(const Args& a) {
       fmt::print("  {:>10.4f} {:>12.3f} {:>16.4f}  {}\n", l.cg_x_m, l.cg_shift_chord, units::to_deg(l.slope_rad_per_cl), pts);
     }
     if (r.flight_test_valid)
-      fmt::print("  slopes extrapolated to zero: neutral point x = {:.4f} m, static margin {:.4f} chord\n",
+      fmt::print("  slopes extrapolated to zero: neutral point x = {:.4f} m, static margin h_n - h = {:.4f} chord\n",
                  r.neutral_point_x_m, r.static_margin);
     else
       fmt::print("  too few trimmed lines to extrapolate the neutral point\n");

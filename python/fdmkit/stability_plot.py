@@ -65,7 +65,7 @@ def draw(d, png):
         hh = np.array([lo - pad, hi + pad])
         ax2.plot(hh, a * hh + b, "--", color=GREY, label="fit, extrapolated")
         ax2.plot([h_np], [0.0], "D", color=MARK, markersize=8,
-                 label=f"neutral point h = {h_np:.3f} (x = {ft['neutral_point_x_m']:.3f} m)")
+                 label=f"neutral point $h_n$ = {h_np:.3f} (x = {ft['neutral_point_x_m']:.3f} m)")
         h_cg = -d["cg_x_m"] / chord
         ax2.axvline(h_cg, color="0.7", linewidth=0.8)
         ax2.text(h_cg, ax2.get_ylim()[1], " model CG", va="top", fontsize=8, color=GREY)
@@ -76,13 +76,19 @@ def draw(d, png):
     ax2.grid(True, color="0.88", linewidth=0.7)
     ax2.legend(fontsize=8)
     sm = ft.get("static_margin_frac_chord", 0.0)
-    fig.text(0.5, 0.005, f"{d['aircraft']}: {d['tas_mps']:.2f} m/s at {d['alt_m']:.0f} m; "
-             f"static margin {sm:.3f} c (flight test), {d['static']['static_margin_frac_chord']:.3f} c "
-             f"(Cm-alpha / CL-alpha)", ha="center", va="bottom", fontsize=8.5, color=GREY)
+    fig.text(0.5, 0.005, footer(d, sm), ha="center", va="bottom", fontsize=8.5, color=GREY)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     fig.savefig(png)
     plt.close(fig)
     return png
+
+
+def footer(d, sm_flight_test):
+    """The footer line: both estimates of the static margin h_n - h = -dCm/dCL, in chords."""
+    st = d["static"]
+    return (f"{d['aircraft']}: {d['tas_mps']:.2f} m/s at {d['alt_m']:.0f} m; static margin $h_n - h$ = "
+            f"{sm_flight_test:.3f} c (flight test), {st['static_margin_frac_chord']:.3f} c "
+            f"($-C_{{m_\\alpha}} / C_{{L_\\alpha}}$ = {-st['cm_alpha_per_rad']:.3f} / {st['cl_alpha_per_rad']:.3f})")
 
 
 def _plain(v):

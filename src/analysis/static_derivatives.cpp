@@ -38,9 +38,9 @@ StaticDerivatives static_derivatives(const AircraftModel& model, double alpha, d
   d.cl_alpha = (clp - clm) / (2 * h);
   d.cm_alpha = (cmp - cmm) / (2 * h);
   d.cn_alpha = (cnp - cnm) / (2 * h);
-  d.valid = std::abs(d.cn_alpha) > 1e-9 && model.reference.chord > 0.0;
+  d.valid = std::abs(d.cl_alpha) > 1e-9 && model.reference.chord > 0.0;
   if (d.valid) {
-    d.static_margin = -d.cm_alpha / d.cn_alpha;
+    d.static_margin = -d.cm_alpha / d.cl_alpha;  // -dCm/dCL, elevator fixed
     d.neutral_point_x_m = model.mass.cg_B.x() - d.static_margin * model.reference.chord;
   }
   return d;

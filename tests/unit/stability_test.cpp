@@ -28,9 +28,11 @@ TEST(Stability, AerosondeNeutralPointTwoWays) {
   const double x_np = c * as::kCma / cn_alpha;  // where Cm_alpha vanishes; reference point = CG = body origin
   ASSERT_TRUE(r.derivatives.valid);
   EXPECT_NEAR(r.derivatives.cm_alpha, as::kCma, 1e-6);
+  EXPECT_NEAR(r.derivatives.cl_alpha, as::kCLa, 1e-6);
   EXPECT_NEAR(r.derivatives.cn_alpha, cn_alpha, 1e-6);
-  EXPECT_NEAR(r.derivatives.neutral_point_x_m, x_np, 1e-6 * c);
-  EXPECT_NEAR(r.derivatives.static_margin, -x_np / c, 1e-6);
+  // The static margin is -dCm/dCL = -Cm_alpha / CL_alpha, the neutral point x_cg - K_n c.
+  EXPECT_NEAR(r.derivatives.static_margin, -as::kCma / as::kCLa, 1e-6);
+  EXPECT_NEAR(r.derivatives.neutral_point_x_m, c * as::kCma / as::kCLa, 1e-6 * c);
   // Flight test: lines of elevator against CL; their slopes fall linearly with the CG moving aft
   // and vanish where Cm_alpha does (x_np above). CL spans 0.35..0.70 here, so alpha (and
   // CN_alpha) vary a little along each line: agreement to a few thousandths of the chord.
