@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fmt/core.h>
 
 #include "bindings.hpp"
 #include "fdmkit/io/error.hpp"
@@ -48,6 +49,8 @@ struct PySimulation {
 
   StepStatus run(py::object until) {
     const double t = until.is_none() ? scenario->duration : until.cast<double>();
+    // As `fdmkit run --duration-s` refuses it: a time before the start is no run at all.
+    if (!(std::isfinite(t) && t >= 0.0)) throw ModelError("", 0, "until_s", fmt::format("expected a time >= 0 s, got {}", t));
     py::gil_scoped_release nogil;
     status = sim.run(t);
     return status;

@@ -362,6 +362,22 @@ def test_stability_matches_the_command_and_its_two_methods_agree(fm, cli, tmp_pa
     assert pathlib.Path(png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_static_margin_is_minus_dcm_dcl_everywhere(fm, cli):
+    """One definition: h_n - h = -Cm_alpha / CL_alpha, the Aerosonde's file's own derivatives."""
+    aerosonde = str(ROOT / "aircraft" / "aerosonde.toml")
+    with open(aerosonde, "rb") as f:
+        d = tomllib.load(f)["aero"]["derivatives"]
+    expected = -d["Cm_alpha_per_rad"] / d["CL_alpha_per_rad"]  # 0.48841
+    r = fm.stability(aerosonde, tas_mps=25.0)
+    assert r["static"]["static_margin_frac_chord"] == pytest.approx(expected, abs=1e-6)
+    check = json.loads(run_cli(cli, "check", aerosonde, "--json").stdout)
+    assert check["static_margin_frac_chord"] == pytest.approx(expected, abs=1e-6)
+    from fdmkit import stability_plot
+    text = stability_plot.footer(r, r["flight_test"]["static_margin_frac_chord"])
+    assert f"{expected:.3f} c ($-C_{{m_\\alpha}} / C_{{L_\\alpha}}$ = 2.740 / 5.610)" in text
+    assert "static margin $h_n - h$" in text
+
+
 # ------------------------------------------------------------------ performance
 
 def us1976_density(z_m):

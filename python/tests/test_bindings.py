@@ -163,3 +163,12 @@ def test_dict_errors_name_the_key(fm):
 def test_run_errors_are_runtime_errors(fm, tmp_path):
     with pytest.raises(RuntimeError, match="cannot write the output file"):
         fm.run_scenario(BALLISTIC, out=str(tmp_path))  # a directory, not a file
+
+
+def test_run_refuses_a_negative_time_as_the_command_does(fm):
+    # `fdmkit run --duration-s -5` is refused; so is sim.run(-5.0), instead of returning ok.
+    sim = fm.Simulation(CRUISE)
+    for bad in (-5.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="until_s"):
+            sim.run(bad)
+    assert sim.time_s == 0.0
