@@ -67,9 +67,13 @@ struct Report {
 };
 
 Report make_report(const std::string& kind, Common& c) {
+  // As `fdmkit atmosphere` refuses them, naming the flag (report() checks again, for Python).
+  if (!std::isnan(c.opt.alt_m)) perf::check_altitude_in_atmosphere(c.opt.alt_m, "--alt-m");
+  if (!std::isnan(c.opt.max_alt_m)) perf::check_altitude_in_atmosphere(c.opt.max_alt_m, "--max-alt-m");
   Report r{perf::load_performance_source(c.params, c.opt.temperature_offset_k), {}};
   c.opt.file = c.params;
   r.j = perf::report(kind, r.source, c.opt);
+  for (const auto& w : r.j["warnings"]) std::cerr << "fdmkit: warning: " << w.get<std::string>() << "\n";
   if (!c.json && r.source.aircraft) fmt::print("{}\n", perf::aircraft_preamble(*r.source.aircraft));
   return r;
 }

@@ -21,6 +21,8 @@ max_speed_mps and max_dive_speed_mps (the --limit-... and --max-...-speed-mps fl
 An aircraft model's tables are built for one temperature offset: load it with
 load(path, temperature_offset_k=...) and leave the reports' temperature_offset_k at None.
 """
+import warnings as _warnings
+
 from . import native as _native
 
 __all__ = ["load", "report", "kinds", "plot", "simulate", "thrust_curve", "power_curve", "stall", "ld",
@@ -40,8 +42,13 @@ def kinds():
 
 
 def report(kind, model, **options):
-    """The result of `fdmkit perf KIND` for `model` (see the module docstring)."""
-    return _native().perf_report(kind, model, **options)
+    """The result of `fdmkit perf KIND` for `model` (see the module docstring). An altitude outside
+    the US 1976 atmosphere raises fdmkit.ModelError, as the command refuses it; one outside the
+    aircraft's own data is listed under "warnings" and issued as a Python warning."""
+    r = _native().perf_report(kind, model, **options)
+    for w in r.get("warnings", []):
+        _warnings.warn(w, stacklevel=2)
+    return r
 
 
 def simulate(scenario, csv=None):

@@ -538,3 +538,28 @@ def test_perf_simulate_is_the_command(fm, cli, tmp_path):
     gain = np.trapezoid(power, t) if hasattr(np, "trapezoid") else np.trapz(power, t)
     energy = lambda i: alt[i] + v[i] ** 2 / (2 * G0)  # noqa: E731
     assert energy(-1) - energy(0) == pytest.approx(gain, rel=2e-3)
+
+
+def test_perf_refuses_altitudes_outside_the_atmosphere_as_the_command_does(fm, cli):
+    c172 = str(ROOT / "aircraft" / "c172.toml")
+    ref = run_cli(cli, "atmosphere", "--alt-m", "90000", check=False)
+    assert ref.returncode != 0
+    text = ref.stderr.split("': ", 1)[1].strip()  # after the key: the atmosphere's words
+    assert text == "altitude 90000 m is outside the standard's range -5 km to 86 km (geometric)"
+    model = fm.perf.load(c172)
+    for f in (fm.perf.thrust_curve, fm.perf.stall, fm.perf.ld, fm.perf.glide, fm.perf.turn, fm.perf.vn,
+              fm.perf.climb):
+        with pytest.raises(ValueError) as e:
+            f(model, alt_m=90000.0)
+        assert text in str(e.value) and e.value.key == "alt_m"
+    with pytest.raises(ValueError, match="-50000 m is outside the standard's range"):
+        fm.perf.stall(model, alt_m=-50000.0)
+
+
+def test_perf_warns_outside_the_aircrafts_data(fm):
+    # F16_prop.dml's thrust tables end at 50,000 ft = 15,240 m.
+    f16 = fm.perf.load(str(ROOT / "aircraft" / "f16.toml"))
+    with pytest.warns(UserWarning, match="outside the altitudes of the aircraft's data, 0 .. 15240 m"):
+        r = fm.perf.thrust_curve(f16, alt_m=16000.0)
+    assert len(r["warnings"]) == 1
+    assert fm.perf.thrust_curve(f16, alt_m=15000.0)["warnings"] == []

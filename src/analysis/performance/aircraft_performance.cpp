@@ -395,6 +395,7 @@ AircraftPerformance performance_from_aircraft(AircraftModelPtr aircraft, const A
   }
   info.polar_mach = polar->mach;
   info.polar_alt_m = polar->alt;
+  info.data_altitude = altitude_data_range(m);
   info.polar_nodes = kClNodes;
   const PolarTable& ref = polar->tables.front();
   info.cl_max_model = ref.cl_max;

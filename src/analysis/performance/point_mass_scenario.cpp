@@ -87,6 +87,9 @@ PointMassScenario load_point_mass_scenario(const std::string& path) {
   s.initial.x = ini->quantity("x", Dim::Length).value_or(0.0);
   s.initial.mass = ini->quantity("mass", Dim::Mass).value_or(s.model.weight_n / kG0);
   if (!(s.initial.v > 0)) ini->fail(ini->quantity_key("tas", Dim::Speed), "expected a speed > 0");
+  if (!Atmosphere::in_range(s.initial.h))  // the words of `fdmkit atmosphere`
+    ini->fail(ini->quantity_key("alt", Dim::Length),
+              fmt::format("altitude {} m is outside the standard's range -5 km to 86 km (geometric)", s.initial.h));
   if (!(std::abs(s.initial.gamma) < units::kPi / 2)) ini->fail(ini->quantity_key("gamma", Dim::Angle), "expected |gamma| < 90 deg");
   if (!(s.initial.mass > 0)) ini->fail(ini->quantity_key("mass", Dim::Mass), "expected a mass > 0");
   if (s.initial.mass * kG0 < s.model.zero_fuel_weight_n() * (1 - 1e-12))

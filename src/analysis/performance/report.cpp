@@ -431,6 +431,44 @@ json ceiling(const std::string& kind, const Context& c) {
   return j;
 }
 
+// The altitudes a report evaluates the model at, each with the option (Python keyword) or file
+// key that set it: the analysis altitude, the top of a sweep or search, the top of a glide.
+struct UsedAltitude {
+  double alt_m;
+  std::string key, file;
+};
+
+std::vector<UsedAltitude> used_altitudes(const std::string& kind, const PerformanceModel& m, const ReportOptions& o) {
+  std::vector<UsedAltitude> out;
+  if (kind == "ceiling") {
+    out.push_back({given(o.max_alt_m) ? o.max_alt_m : 30000.0, "max_alt_m", ""});
+    return out;
+  }
+  if (given(o.alt_m)) out.push_back({o.alt_m, "alt_m", ""});
+  else if (kind == "range" || kind == "endurance") out.push_back({m.cruise_altitude_m, "cruise_altitude_m", m.source_file});
+  else out.push_back({0.0, "alt_m", ""});
+  if (kind == "stall") out.push_back({given(o.max_alt_m) ? o.max_alt_m : 12000.0, "max_alt_m", ""});
+  if (kind == "glide") out.push_back({out.front().alt_m + o.height_m, "height_m", ""});
+  return out;
+}
+
+// Refuses an altitude outside the atmosphere model, and lists those outside the aircraft's data.
+std::vector<std::string> check_altitudes(const std::string& kind, const PerformanceModel& m, const ReportOptions& o,
+                                         const AircraftPerformanceInfo* aircraft) {
+  std::vector<std::string> warnings;
+  for (const UsedAltitude& u : used_altitudes(kind, m, o)) {
+    check_altitude_in_atmosphere(u.alt_m, u.key, u.file);
+    if (!aircraft || !aircraft->data_altitude) continue;
+    const AltitudeDataRange& d = *aircraft->data_altitude;
+    if (u.alt_m < d.lo_m - 1e-9 || u.alt_m > d.hi_m + 1e-9)
+      warnings.push_back(fmt::format("{} = {:g} m ({}) is outside the altitudes of the aircraft's data, {:g} .. {:g} m "
+                                     "({}): the tables hold their edge values there",
+                                     u.key, u.alt_m, u.key == "height_m" ? "the top of the glide" : "geometric",
+                                     d.lo_m, d.hi_m, d.source));
+  }
+  return warnings;
+}
+
 using Builder = std::function<json(const std::string&, const Context&)>;
 
 const std::map<std::string, Builder>& builders() {
@@ -509,9 +547,17 @@ nlohmann::json report(const std::string& kind, const PerformanceSource& source, 
   const double w = std::isnan(opt.weight_n) ? model.weight_n : opt.weight_n;
   if (!(w > 0)) throw ModelError("", 0, "weight_n", "expected a weight > 0 N");
   if (opt.points < 2 || opt.points > 100000) throw ModelError("", 0, "points", "expected 2 to 100000");
-  const Context c{model, opt, Atmosphere(opt.temperature_offset_k), w,
-                  source.aircraft ? &*source.aircraft : nullptr};
-  return it->second(kind, c);
+  const AircraftPerformanceInfo* aircraft = source.aircraft ? &*source.aircraft : nullptr;
+  const std::vector<std::string> warnings = check_altitudes(kind, model, opt, aircraft);
+  const Context c{model, opt, Atmosphere(opt.temperature_offset_k), w, aircraft};
+  json j = it->second(kind, c);
+  j["warnings"] = warnings;
+  return j;
+}
+
+void check_altitude_in_atmosphere(double alt_m, const std::string& key, const std::string& file) {
+  if (!Atmosphere::in_range(alt_m))
+    throw ModelError(file, 0, key, fmt::format("altitude {} m is outside the standard's range -5 km to 86 km (geometric)", alt_m));
 }
 
 nlohmann::json aircraft_json(const AircraftPerformanceInfo& a) {
@@ -525,6 +571,8 @@ nlohmann::json aircraft_json(const AircraftPerformanceInfo& a) {
           {"polar_depends_on_mach_alt", a.polar_depends_on_mach_alt}, {"polar_nodes", a.polar_nodes},
           {"polar_mach", a.polar_mach}, {"polar_alt_m", a.polar_alt_m},
           {"engine", a.engine_description}, {"fuel_flow_available", a.fuel_flow_available},
+          {"data_altitude_range_m", a.data_altitude ? json::array({a.data_altitude->lo_m, a.data_altitude->hi_m}) : json()},
+          {"data_altitude_source", a.data_altitude ? a.data_altitude->source : ""},
           {"notes", a.notes}};
 }
 

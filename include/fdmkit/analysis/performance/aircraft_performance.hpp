@@ -24,6 +24,7 @@
 
 #include <toml++/toml.h>
 
+#include "fdmkit/analysis/performance/data_range.hpp"
 #include "fdmkit/analysis/performance/performance_model.hpp"
 #include "fdmkit/dynamics/controls.hpp"
 #include "fdmkit/model/aircraft_model.hpp"
@@ -69,6 +70,7 @@ struct AircraftPerformanceInfo {
   std::string engine_description;  // "electric propeller (no fuel)", ...
   bool fuel_flow_available = false;
   std::vector<std::string> notes;  // assumptions and defaults used, one line each
+  std::optional<AltitudeDataRange> data_altitude;  // what the model's tables cover (none: any altitude)
 };
 
 // The drag polar tables and the thrust model, shared by the hooks (immutable after build).

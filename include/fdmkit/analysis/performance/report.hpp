@@ -60,10 +60,16 @@ PerformanceSource performance_source(PerformanceModel model);  // a parameter se
 
 const std::vector<std::string>& report_kinds();
 
-// Throws fdmkit::ModelError for an unknown kind or a bad option (naming the option), and what the
-// analyses throw (a model without an engine for range, endurance and ceiling ...).
+// Throws fdmkit::ModelError for an unknown kind or a bad option (naming the option), an altitude
+// outside the US 1976 atmosphere (-5 .. 86 km: alt_m, max_alt_m, the glide's top alt_m + height_m,
+// the file's cruise_altitude_m), and what the analyses throw (a model without an engine for range,
+// endurance and ceiling ...). "warnings" lists the altitudes outside the aircraft's own data
+// (AircraftPerformanceInfo::data_altitude), where its tables hold their edge values.
 nlohmann::json report(const std::string& kind, const PerformanceSource& source, const ReportOptions& opt);
 nlohmann::json report(const std::string& kind, const PerformanceModel& model, const ReportOptions& opt);
+
+// Throws the ModelError of `fdmkit atmosphere` (same text) when alt_m is outside the US 1976 range.
+void check_altitude_in_atmosphere(double alt_m, const std::string& key, const std::string& file = "");
 
 // What route (1a) took from the aircraft model (the report's model.from_aircraft) and the same
 // as text: the lines `fdmkit perf` prints before its tables.
