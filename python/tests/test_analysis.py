@@ -362,6 +362,22 @@ def test_stability_matches_the_command_and_its_two_methods_agree(fm, cli, tmp_pa
     assert pathlib.Path(png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_static_margin_is_minus_dcm_dcl_everywhere(fm, cli):
+    """One definition: h_n - h = -Cm_alpha / CL_alpha, the Aerosonde's file's own derivatives."""
+    aerosonde = str(ROOT / "aircraft" / "aerosonde.toml")
+    with open(aerosonde, "rb") as f:
+        d = tomllib.load(f)["aero"]["derivatives"]
+    expected = -d["Cm_alpha_per_rad"] / d["CL_alpha_per_rad"]  # 0.48841
+    r = fm.stability(aerosonde, tas_mps=25.0)
+    assert r["static"]["static_margin_frac_chord"] == pytest.approx(expected, abs=1e-6)
+    check = json.loads(run_cli(cli, "check", aerosonde, "--json").stdout)
+    assert check["static_margin_frac_chord"] == pytest.approx(expected, abs=1e-6)
+    from fdmkit import stability_plot
+    text = stability_plot.footer(r, r["flight_test"]["static_margin_frac_chord"])
+    assert f"{expected:.3f} c ($-C_{{m_\\alpha}} / C_{{L_\\alpha}}$ = 2.740 / 5.610)" in text
+    assert "static margin $h_n - h$" in text
+
+
 # ------------------------------------------------------------------ performance
 
 def us1976_density(z_m):
@@ -522,3 +538,28 @@ def test_perf_simulate_is_the_command(fm, cli, tmp_path):
     gain = np.trapezoid(power, t) if hasattr(np, "trapezoid") else np.trapz(power, t)
     energy = lambda i: alt[i] + v[i] ** 2 / (2 * G0)  # noqa: E731
     assert energy(-1) - energy(0) == pytest.approx(gain, rel=2e-3)
+
+
+def test_perf_refuses_altitudes_outside_the_atmosphere_as_the_command_does(fm, cli):
+    c172 = str(ROOT / "aircraft" / "c172.toml")
+    ref = run_cli(cli, "atmosphere", "--alt-m", "90000", check=False)
+    assert ref.returncode != 0
+    text = ref.stderr.split("': ", 1)[1].strip()  # after the key: the atmosphere's words
+    assert text == "altitude 90000 m is outside the standard's range -5 km to 86 km (geometric)"
+    model = fm.perf.load(c172)
+    for f in (fm.perf.thrust_curve, fm.perf.stall, fm.perf.ld, fm.perf.glide, fm.perf.turn, fm.perf.vn,
+              fm.perf.climb):
+        with pytest.raises(ValueError) as e:
+            f(model, alt_m=90000.0)
+        assert text in str(e.value) and e.value.key == "alt_m"
+    with pytest.raises(ValueError, match="-50000 m is outside the standard's range"):
+        fm.perf.stall(model, alt_m=-50000.0)
+
+
+def test_perf_warns_outside_the_aircrafts_data(fm):
+    # F16_prop.dml's thrust tables end at 50,000 ft = 15,240 m.
+    f16 = fm.perf.load(str(ROOT / "aircraft" / "f16.toml"))
+    with pytest.warns(UserWarning, match="outside the altitudes of the aircraft's data, 0 .. 15240 m"):
+        r = fm.perf.thrust_curve(f16, alt_m=16000.0)
+    assert len(r["warnings"]) == 1
+    assert fm.perf.thrust_curve(f16, alt_m=15000.0)["warnings"] == []
