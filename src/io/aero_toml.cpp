@@ -8,6 +8,7 @@
 #include <map>
 
 #include "aircraft_dimensional.hpp"
+#include "fdmkit/io/error.hpp"
 #include "fdmkit/math/units.hpp"
 
 namespace fdmkit {
@@ -121,16 +122,20 @@ void parse_derivatives(TomlSection& sec, AeroModel& aero) {
   }
 }
 
-void parse_table(TomlSection& sec, AeroModel& aero) {
+// `which` names the table in its errors ("[[aero.table]] 2 of 4"); it gains the coefficient and
+// the inputs as soon as they are read.
+void parse_table_body(TomlSection& sec, AeroModel& aero, std::string& which) {
   static const std::vector<InputName> names = input_names();
   AeroTerm term;
   const std::string cname = sec.require_string("coefficient");
   auto c = coef_from_name(cname);
   if (!c) sec.fail("coefficient", "unknown coefficient '" + cname + "'; expected one of CL CD CY CX CZ Cl Cm Cn");
   term.coef = *c;
+  which += ": " + cname;
   auto inputs = sec.strings("inputs");
   if (!inputs || inputs->empty() || inputs->size() > Table::kMaxDims)
     sec.fail("inputs", "expected 1 to 4 input names, e.g. inputs = [\"alpha_deg\", \"mach\"]");
+  for (std::size_t d = 0; d < inputs->size(); ++d) which += (d == 0 ? " over " : ", ") + (*inputs)[d];
   std::vector<std::vector<double>> bps;
   std::size_t expected_size = 1;
   for (std::size_t d = 0; d < inputs->size(); ++d) {
@@ -144,7 +149,7 @@ void parse_table(TomlSection& sec, AeroModel& aero) {
     term.inputs[d] = it->var;
     term.input_scale[d] = it->si_to_name;
     auto bp = sec.numbers(in);
-    if (!bp || bp->empty()) sec.fail(in, "missing breakpoints for input '" + in + "' (an array of numbers)");
+    if (!bp || bp->empty()) sec.fail_missing(in, "missing breakpoints for input '" + in + "' (an array of numbers)");
     for (std::size_t i = 1; i < bp->size(); ++i)
       if (!((*bp)[i] > (*bp)[i - 1]))
         sec.fail(in, "breakpoints must be strictly increasing (element " + std::to_string(i) + ": " +
@@ -154,15 +159,23 @@ void parse_table(TomlSection& sec, AeroModel& aero) {
   }
   // Values: nested arrays matching the breakpoints, flattened row-major.
   const toml::node* vn = sec.raw("values");
-  if (!vn) sec.fail("values", "missing table values");
+  if (!vn) sec.fail_missing("values", "missing table values");
   std::vector<double> flat;
+  std::vector<std::size_t> at;  // the index of the element being read, one per input
+  const auto element = [&] {
+    std::string e = "values";
+    for (std::size_t i : at) e += "[" + std::to_string(i) + "]";
+    return e;
+  };
   std::function<void(const toml::node&, std::size_t)> walk = [&](const toml::node& n, std::size_t depth) {
     if (depth == bps.size()) {
       std::optional<double> v;
       if (n.is_floating_point()) v = n.as_floating_point()->get();
       else if (n.is_integer()) v = static_cast<double>(n.as_integer()->get());
       if (!v) sec.fail("values", "expected numbers at depth " + std::to_string(depth));
-      if (!std::isfinite(*v)) sec.fail("values", "expected finite numbers");
+      if (!std::isfinite(*v))
+        sec.fail_at(static_cast<int>(n.source().begin.line), "values",
+                    "expected finite numbers, got " + std::string(std::isnan(*v) ? "nan" : "inf") + " at " + element());
       flat.push_back(*v);
       return;
     }
@@ -173,7 +186,12 @@ void parse_table(TomlSection& sec, AeroModel& aero) {
       sec.fail("values", "wrong table size: dimension " + std::to_string(depth + 1) + " ('" + (*inputs)[depth] +
                              "') has " + std::to_string(bps[depth].size()) + " breakpoints but " +
                              std::to_string(arr.size()) + " values");
-    for (const auto& el : arr) walk(el, depth + 1);
+    at.push_back(0);
+    for (const auto& el : arr) {
+      walk(el, depth + 1);
+      ++at.back();
+    }
+    at.pop_back();
   };
   walk(*vn, 0);
   if (flat.size() != expected_size) sec.fail("values", "wrong table size");
@@ -198,6 +216,17 @@ void parse_table(TomlSection& sec, AeroModel& aero) {
   aero.tables.emplace_back(std::move(bps), std::move(flat));
   aero.terms.push_back(term);
   sec.reject_unknown();
+}
+
+// A file may hold many [[aero.table]]: every error of one says which (its place, coefficient and
+// inputs), since they share the keys aero.table.values, aero.table.alpha_deg ...
+void parse_table(TomlSection& sec, AeroModel& aero, std::size_t index, std::size_t count) {
+  std::string which = "[[aero.table]] " + std::to_string(index + 1) + " of " + std::to_string(count);
+  try {
+    parse_table_body(sec, aero, which);
+  } catch (const ModelError& e) {
+    throw ModelError(e.file(), e.line(), e.key(), e.expected() + " (in " + which + ")");
+  }
 }
 
 // An array of angles given as <base>_deg or <base>_rad, in rad.
@@ -280,7 +309,7 @@ void parse_polar(TomlSection& pol, const ReferenceGeometry& rg, AeroModel& am) {
   } else if (auto k = pol.number("k_induced")) {
     am.polar.k = *k;
   } else {
-    pol.fail("oswald_efficiency", "missing: give oswald_efficiency or k_induced");
+    pol.fail_missing("oswald_efficiency", "missing: give oswald_efficiency or k_induced");
   }
   am.polar.cl_min_drag = pol.number("cl_min_drag").value_or(0.0);
   pol.reject_unknown();
@@ -348,7 +377,8 @@ void parse_aero(TomlSection& aero, const MassProperties& mass, const ReferenceGe
   }
   if (auto der = aero.section("derivatives")) parse_derivatives(*der, am);
   if (auto dim = aero.section("dimensional")) parse_dimensional_derivatives(*dim, mass, rg, am);
-  for (auto& t : aero.sections("table")) parse_table(t, am);
+  auto tables = aero.sections("table");
+  for (std::size_t i = 0; i < tables.size(); ++i) parse_table(tables[i], am, i, tables.size());
   if (auto st = aero.section("stall")) parse_stall(*st, am);
   if (auto pol = aero.section("polar")) parse_polar(*pol, rg, am);
   if (auto ge = aero.section("ground_effect")) parse_ground_effect(*ge, rg, am);

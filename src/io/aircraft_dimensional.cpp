@@ -61,7 +61,7 @@ void parse_dimensional_derivatives(TomlSection& sec, const MassProperties& mp, c
   double rho = 0.0;
   if (auto r = sec.number("reference_density_kgpm3")) rho = *r;
   else if (auto r2 = sec.number("reference_density_slugpft3")) rho = *r2 * units::kSlugPerFt3ToKgPerM3;
-  else sec.fail("reference_density_kgpm3", "missing: the air density of the reference condition (_kgpm3 or _slugpft3)");
+  else sec.fail_missing("reference_density_kgpm3", "missing: the air density of the reference condition (_kgpm3 or _slugpft3)");
   if (!(rho > 0.0)) sec.fail("reference_density_kgpm3", "expected a density > 0");
   if (!(ref.chord > 0.0) || !(ref.span > 0.0))
     sec.fail("reference_tas_mps", "dimensional derivatives need a chord and a span > 0 in [reference]");

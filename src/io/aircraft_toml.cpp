@@ -53,7 +53,7 @@ GearContact parse_gear(TomlSection& sec) {
   g.steerable = sec.boolean("steerable").value_or(false);
   if (g.steerable) {
     if (!sec.has_quantity("max_steering"))
-      sec.fail("max_steering_deg", "missing required key for a steerable wheel (the largest steering angle)");
+      sec.fail_missing("max_steering_deg", "missing required key for a steerable wheel (the largest steering angle)");
     g.max_steer = sec.require_quantity("max_steering", Dim::Angle);
     if (!(g.max_steer > 0.0 && g.max_steer <= units::kPi / 2.0))
       sec.fail(sec.quantity_key("max_steering", Dim::Angle), "expected a steering limit in (0, 90] deg");
@@ -93,24 +93,27 @@ void validate_mass_properties(const MassProperties& m, const std::string& file, 
 }
 
 AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& file) {
-  // [performance] is read (and checked) by the performance analyses, not by the simulation
-  // model: src/analysis/performance/aircraft_performance.cpp.
-  if (table.contains("performance")) {
+  // DAVE-ML blocks first; that reader compiles the native sections through here again. It does
+  // not know [performance], so it gets a copy without it (toml++ copies no source lines).
+  if (table.contains("daveml")) {
+    if (!table.contains("performance")) return compile_daveml_aircraft(table, file);
     toml::table rest = table;
     rest.erase("performance");
-    return compile_aircraft(rest, file);
+    return compile_daveml_aircraft(rest, file);
   }
-  // DAVE-ML blocks first; that reader compiles the native sections through here again.
-  if (table.contains("daveml")) return compile_daveml_aircraft(table, file);
   auto model = std::make_shared<AircraftModel>();
   TomlSection root(table, file, "");
+  // [performance] is read (and checked) by the performance analyses, not by the simulation
+  // model: src/analysis/performance/aircraft_performance.cpp. Not a copy without it, which would
+  // lose every line number of the file.
+  root.raw("performance");
   model->name = root.require_string("name");
   model->source_file = file;
   root.string("description");
   root.string("source");
 
   auto mass = root.section("mass");
-  if (!mass) root.fail("mass", "missing section [mass]");
+  if (!mass) root.fail_missing("mass", "missing section [mass]");
   MassProperties& mp = model->mass;
   mp.mass = mass->require_quantity("mass", Dim::Mass);
   const double ixx = mass->require_quantity("ixx", Dim::Inertia);
@@ -130,7 +133,7 @@ AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& f
   mass->reject_unknown();
 
   auto ref = root.section("reference");
-  if (!ref) root.fail("reference", "missing section [reference]");
+  if (!ref) root.fail_missing("reference", "missing section [reference]");
   auto& rg = model->reference;
   rg.area = ref->require_quantity("wing_area", Dim::Area);
   rg.span = ref->require_quantity("span", Dim::Length);

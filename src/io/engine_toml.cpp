@@ -47,7 +47,7 @@ std::optional<std::pair<std::string, double>> named_key(const TomlSection& sec, 
 
 std::vector<double> breakpoints(TomlSection& sec, const std::string& key, double factor) {
   auto bp = sec.numbers(key);
-  if (!bp || bp->empty()) sec.fail(key, "missing breakpoints (a non-empty array of numbers)");
+  if (!bp || bp->empty()) sec.fail_missing(key, "missing breakpoints (a non-empty array of numbers)");
   for (std::size_t i = 1; i < bp->size(); ++i)
     if (!((*bp)[i] > (*bp)[i - 1]))
       sec.fail(key, "breakpoints must be strictly increasing (element " + std::to_string(i) + ": " +
@@ -60,7 +60,7 @@ std::vector<double> breakpoints(TomlSection& sec, const std::string& key, double
 std::vector<double> grid_values(TomlSection& sec, const std::string& key, const std::vector<std::size_t>& shape,
                                 const std::string& shape_text, double factor) {
   const toml::node* vn = sec.raw(key);
-  if (!vn) sec.fail(key, "missing values (" + shape_text + ")");
+  if (!vn) sec.fail_missing(key, "missing values (" + shape_text + ")");
   std::vector<double> flat;
   std::function<void(const toml::node&, std::size_t)> walk = [&](const toml::node& n, std::size_t depth) {
     if (depth == shape.size()) {
@@ -92,7 +92,7 @@ double rotation_sign(TomlSection& sec) {
 
 void parse_rotor_inertia(TomlSection& sec, Engine& e, bool required) {
   if (required && !sec.has_quantity("rotor_inertia"))
-    sec.fail("rotor_inertia_kgm2", "missing required key (inertia of the engine's rotating parts and propeller about the shaft)");
+    sec.fail_missing("rotor_inertia_kgm2", "missing required key (inertia of the engine's rotating parts and propeller about the shaft)");
   e.rotor_inertia = sec.quantity("rotor_inertia", Dim::Inertia).value_or(0.0);
   if (required || sec.has_quantity("rotor_inertia"))
     require_positive(sec, sec.quantity_key("rotor_inertia", Dim::Inertia), e.rotor_inertia, "an inertia");
@@ -110,14 +110,14 @@ void parse_turbofan(TomlSection& sec, Engine& e) {
   TurbofanModel& j = e.jet;
   const std::vector<double> mach = breakpoints(sec, "mach", 1.0);
   auto alt_key = unit_key(sec, "alt_msl", Dim::Length);
-  if (!alt_key) sec.fail("alt_msl_m", "missing breakpoints of the thrust tables' altitude (alt_msl_m or alt_msl_ft)");
+  if (!alt_key) sec.fail_missing("alt_msl_m", "missing breakpoints of the thrust tables' altitude (alt_msl_m or alt_msl_ft)");
   const std::vector<double> alt = breakpoints(sec, alt_key->first, alt_key->second);
   const std::string shape = std::to_string(alt.size()) + " rows (one per " + alt_key->first + " breakpoint) of " +
                             std::to_string(mach.size()) + " numbers (one per mach breakpoint)";
   auto thrust_table = [&](const std::string& base, bool required) -> Table {
     auto k = unit_key(sec, base, Dim::Force);
     if (!k) {
-      if (required) sec.fail(base + "_n", "missing required thrust table (" + shape + "; units n, kn, lbf)");
+      if (required) sec.fail_missing(base + "_n", "missing required thrust table (" + shape + "; units n, kn, lbf)");
       return Table();
     }
     Table t = alt_mach_table(sec, k->first, k->second, alt, mach, shape);
@@ -132,7 +132,7 @@ void parse_turbofan(TomlSection& sec, Engine& e) {
     auto k = named_key(sec, {{(base + "_kg_per_ns").c_str(), 1.0}, {(base + "_lb_per_lbf_h").c_str(), kLbPerLbfHToKgPerNs}});
     if (!k) {
       if (required)
-        sec.fail(base + "_lb_per_lbf_h", "missing thrust-specific fuel consumption (" + base + "_lb_per_lbf_h or " +
+        sec.fail_missing(base + "_lb_per_lbf_h", "missing thrust-specific fuel consumption (" + base + "_lb_per_lbf_h or " +
                                              base + "_kg_per_ns: a number or a table of " + shape + ")");
       return Table();
     }
@@ -199,7 +199,7 @@ void parse_propeller(TomlSection& sec, Engine& e) {
     p.pitch_min = pitch.front();
     p.pitch_max = pitch.back();
     const auto rpm = sec.number("governor_rpm");
-    if (!rpm) sec.fail("governor_rpm", "missing required key for a constant-speed propeller (the governed speed)");
+    if (!rpm) sec.fail_missing("governor_rpm", "missing required key for a constant-speed propeller (the governed speed)");
     require_positive(sec, "governor_rpm", *rpm, "a speed");
     p.governor_speed = *rpm * kRpmToRadps;
     // deg/s of pitch per rpm of overspeed -> rad/s per rad/s.
@@ -241,12 +241,12 @@ void parse_piston(TomlSection& sec, Engine& e) {
   m.max_speed = 1.5 * rpm.back();
   m.torque_speed_floor = std::max(10.0, rpm.front());
   auto bsfc = named_key(sec, {{"bsfc_kg_per_kwh", kKgPerKwhToKgPerJ}, {"bsfc_lb_per_hp_h", kLbPerHpHToKgPerJ}});
-  if (!bsfc) sec.fail("bsfc_lb_per_hp_h", "missing brake-specific fuel consumption (bsfc_lb_per_hp_h or bsfc_kg_per_kwh)");
+  if (!bsfc) sec.fail_missing("bsfc_lb_per_hp_h", "missing brake-specific fuel consumption (bsfc_lb_per_hp_h or bsfc_kg_per_kwh)");
   m.bsfc = *sec.number(bsfc->first) * bsfc->second;
   if (!(m.bsfc >= 0.0)) sec.fail(bsfc->first, "expected a fuel consumption >= 0");
   parse_rotor_inertia(sec, e, true);
   auto prop = sec.section("propeller");
-  if (!prop) sec.fail("propeller", "missing section [engine.propeller] (diameter, advance_ratio, ct, cp)");
+  if (!prop) sec.fail_missing("propeller", "missing section [engine.propeller] (diameter, advance_ratio, ct, cp)");
   parse_propeller(*prop, e);
 }
 
@@ -277,7 +277,7 @@ Engine parse_engine(TomlSection& sec) {
   const std::string type = sec.require_string("type");
   e.position_B = sec.require_vec3_quantity("position", Dim::Length);
   auto axis = sec.vec3("thrust_axis_body");
-  if (!axis) sec.fail("thrust_axis_body", "missing required key (a direction [x, y, z] in body axes)");
+  if (!axis) sec.fail_missing("thrust_axis_body", "missing required key (a direction [x, y, z] in body axes)");
   if (!(axis->norm() > 0.0)) sec.fail("thrust_axis_body", "expected a non-zero direction");
   e.axis_B = axis->normalized();
   if (type == "simple") {

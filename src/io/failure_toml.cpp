@@ -18,7 +18,7 @@ EngineFailureSpec parse_failure(TomlSection& sec, const AircraftModel& m) {
     if (sec.has("engine")) sec.fail("engine", "give the engine by index or by engine_name, not both");
   } else {
     const auto idx = sec.number("engine");
-    if (!idx) sec.fail("engine", "missing required key (the engine's index, 0 = the first [[engine]], or engine_name)");
+    if (!idx) sec.fail_missing("engine", "missing required key (the engine's index, 0 = the first [[engine]], or engine_name)");
     if (!(*idx >= 0 && *idx < n && *idx == static_cast<double>(static_cast<int>(*idx))))
       sec.fail("engine", "expected an engine index 0 .. " + std::to_string(n - 1) + " (the aircraft has " +
                              std::to_string(n) + " engines)");

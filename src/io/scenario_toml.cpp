@@ -175,7 +175,7 @@ void parse_input(TomlSection& sec, Scenario& s) {
     sig.kind = SignalKind::PiecewiseLinear;
     auto t = sec.numbers("times_s");
     auto v = sec.numbers("values");
-    if (!t || t->empty()) sec.fail("times_s", "missing breakpoint times");
+    if (!t || t->empty()) sec.fail_missing("times_s", "missing breakpoint times");
     if (!v || v->size() != t->size()) sec.fail("values", "expected as many values as times_s");
     for (std::size_t i = 1; i < t->size(); ++i)
       if (!((*t)[i] > (*t)[i - 1])) sec.fail("times_s", "times must be strictly increasing");
@@ -251,7 +251,7 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
     ground_given = env->has_quantity("ground_alt_msl");
     parse_environment(*env, s.env, s.ground_alt_msl);
   } else {
-    root.fail("environment", "missing section [environment] (earth, gravity, atmosphere)");
+    root.fail_missing("environment", "missing section [environment] (earth, gravity, atmosphere)");
   }
   // Scenario-specific DAVE-ML inputs (autopilot modes and commands) on a copy of the model; after
   // the environment, whose ellipsoid a cross-track input measures on.
@@ -262,7 +262,7 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
   }
 
   auto init = root.section("initial");
-  if (!init) root.fail("initial", "missing section [initial]");
+  if (!init) root.fail_missing("initial", "missing section [initial]");
   if (s.env.earth.shape == EarthShape::Flat) {
     // The flat Earth's origin is the start point unless the scenario moves it.
     s.env.earth.flat_origin.lat = init->quantity("lat", Dim::Angle).value_or(0.0);

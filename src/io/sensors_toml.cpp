@@ -13,7 +13,10 @@ Vec3 axes(TomlSection& sec, std::string_view base, Dim dim, bool non_negative) {
   std::string key;
   for (const std::string& k : sec.keys())
     if (k.rfind(prefix, 0) == 0 && k.find('_', prefix.size()) == std::string::npos) key = k;
-  if (key.empty()) return Vec3::Zero();
+  if (key.empty()) {
+    sec.quantity(base, dim);  // absent; asked, so that a misspelling of it is matched against it
+    return Vec3::Zero();
+  }
   const toml::node* n = sec.raw(key);
   const Vec3 v = n->is_array() ? *sec.vec3_quantity(base, dim) : Vec3::Constant(*sec.quantity(base, dim));
   if (non_negative && (v.array() < 0.0).any())

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/nearest_name.hpp"
 #include "fdmkit/math/units.hpp"
 
 namespace fdmkit {
@@ -66,6 +67,12 @@ std::string unit_list(Dim dim) {
   return s;
 }
 int node_line(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+// Every spelling of a quantity: <base>_<unit> for each unit of its dimension.
+std::vector<std::string> quantity_names(std::string_view base, Dim dim) {
+  std::vector<std::string> out;
+  for (const auto& u : units_for(dim)) out.push_back(std::string(base) + "_" + std::string(u.suffix));
+  return out;
+}
 }  // namespace
 
 namespace {
@@ -151,7 +158,10 @@ int TomlSection::line_of(std::string_view key) const {
   return line();
 }
 
-bool TomlSection::has(std::string_view key) const { return table_.contains(key); }
+bool TomlSection::has(std::string_view key) const {
+  asked_.emplace_back(key);
+  return table_.contains(key);
+}
 
 std::vector<std::string> TomlSection::keys() const {
   std::vector<std::string> out;
@@ -182,10 +192,59 @@ void TomlSection::fail(std::string_view key, const std::string& expected) const 
   throw ModelError(file_, line_of(key), qualified(key), expected);
 }
 
+void TomlSection::fail_at(int line, std::string_view key, const std::string& expected) const {
+  throw ModelError(file_, line > 0 ? line : line_of(key), qualified(key), expected);
+}
+
 const toml::node* TomlSection::get(std::string_view key) {
+  asked_.emplace_back(key);
   const toml::node* n = table_.get(key);
   if (n) used_.emplace_back(key);
   return n;
+}
+
+void TomlSection::ask_quantity(std::string_view base, Dim dim) const {
+  for (const auto& u : units_for(dim)) asked_.push_back(std::string(base) + "_" + std::string(u.suffix));
+}
+
+bool TomlSection::used(std::string_view key) const {
+  return std::find(used_.begin(), used_.end(), key) != used_.end();
+}
+
+void TomlSection::fail_unknown(const std::string& key, const std::optional<std::string>& suggestion) const {
+  const toml::node* n = table_.get(key);
+  int line = n ? node_line(*n) : 0;
+  for (const auto& [k, v] : table_)
+    if (k.str() == key && k.source().begin.line > 0) line = static_cast<int>(k.source().begin.line);
+  std::string what;
+  if (n && n->is_table()) {
+    what = "unknown section [" + qualified(key) + "]";
+    if (suggestion) what += "; did you mean [" + qualified(*suggestion) + "]?";
+  } else if (n && n->is_array_of_tables()) {
+    what = "unknown section [[" + qualified(key) + "]]";
+    if (suggestion) what += "; did you mean [[" + qualified(*suggestion) + "]]?";
+  } else {
+    what = "unknown key";
+    if (suggestion) what += "; did you mean '" + *suggestion + "'?";
+  }
+  if (suggestion && key != *suggestion && same_ignoring_case(key, *suggestion))
+    what += " (names are case-sensitive)";
+  throw ModelError(file_, line, qualified(key), what);
+}
+
+void TomlSection::fail_missing_any(const std::vector<std::string>& names, std::string_view key,
+                                   const std::string& expected) const {
+  for (const auto& [k, v] : table_) {
+    const std::string given(k.str());
+    if (used(given)) continue;
+    if (auto meant = nearest_name(given, names, 1)) fail_unknown(given, meant);
+  }
+  fail(key, expected);
+}
+
+void TomlSection::fail_missing(std::string_view key, const std::string& expected) const {
+  asked_.emplace_back(key);
+  fail_missing_any({std::string(key)}, key, expected);
 }
 
 const toml::node* TomlSection::raw(std::string_view key) { return get(key); }
@@ -203,7 +262,7 @@ std::optional<double> TomlSection::number(std::string_view key) {
 
 double TomlSection::require_number(std::string_view key) {
   auto v = number(key);
-  if (!v) fail(key, "missing required key (a number)");
+  if (!v) fail_missing(key, "missing required key (a number)");
   return *v;
 }
 
@@ -223,7 +282,7 @@ std::optional<std::string> TomlSection::string(std::string_view key) {
 
 std::string TomlSection::require_string(std::string_view key) {
   auto v = string(key);
-  if (!v) fail(key, "missing required key (a string)");
+  if (!v) fail_missing(key, "missing required key (a string)");
   return *v;
 }
 
@@ -237,7 +296,9 @@ std::optional<std::vector<double>> TomlSection::numbers(std::string_view key) {
     if (el.is_floating_point()) v = el.as_floating_point()->get();
     else if (el.is_integer()) v = static_cast<double>(el.as_integer()->get());
     if (!v) fail(key, "expected an array of numbers (element " + std::to_string(out.size()) + " is not a number)");
-    if (!std::isfinite(*v)) fail(key, "expected finite numbers (element " + std::to_string(out.size()) + " is not finite)");
+    if (!std::isfinite(*v))
+      fail_at(node_line(el), key, "expected finite numbers (element " + std::to_string(out.size()) + " is " +
+                                      (std::isnan(*v) ? "nan" : "not finite") + ")");
     out.push_back(*v);
   }
   return out;
@@ -289,6 +350,7 @@ std::optional<std::pair<std::string, double>> find_quantity_key(const toml::tabl
 }  // namespace
 
 std::optional<double> TomlSection::quantity(std::string_view base, Dim dim) {
+  ask_quantity(base, dim);
   auto k = find_quantity_key(table_, base, dim, *this);
   if (!k) return std::nullopt;
   return *number(k->first) * k->second;
@@ -296,12 +358,13 @@ std::optional<double> TomlSection::quantity(std::string_view base, Dim dim) {
 
 double TomlSection::require_quantity(std::string_view base, Dim dim) {
   auto v = quantity(base, dim);
-  if (!v) fail(std::string(base) + "_" + std::string(units_for(dim).front().suffix),
-               "missing required key (units: " + unit_list(dim) + ")");
+  if (!v) fail_missing_any(quantity_names(base, dim), std::string(base) + "_" + std::string(units_for(dim).front().suffix),
+                           "missing required key (units: " + unit_list(dim) + ")");
   return *v;
 }
 
 std::optional<Vec3> TomlSection::vec3_quantity(std::string_view base, Dim dim) {
+  ask_quantity(base, dim);
   auto k = find_quantity_key(table_, base, dim, *this);
   if (!k) return std::nullopt;
   return *vec3(k->first) * k->second;
@@ -309,8 +372,8 @@ std::optional<Vec3> TomlSection::vec3_quantity(std::string_view base, Dim dim) {
 
 Vec3 TomlSection::require_vec3_quantity(std::string_view base, Dim dim) {
   auto v = vec3_quantity(base, dim);
-  if (!v) fail(std::string(base) + "_" + std::string(units_for(dim).front().suffix),
-               "missing required key (an array [x, y, z]; units: " + unit_list(dim) + ")");
+  if (!v) fail_missing_any(quantity_names(base, dim), std::string(base) + "_" + std::string(units_for(dim).front().suffix),
+                           "missing required key (an array [x, y, z]; units: " + unit_list(dim) + ")");
   return *v;
 }
 
@@ -334,8 +397,7 @@ std::vector<TomlSection> TomlSection::sections(std::string_view key) {
 void TomlSection::reject_unknown() const {
   for (const auto& [k, v] : table_) {
     const std::string key(k.str());
-    if (std::find(used_.begin(), used_.end(), key) == used_.end())
-      throw ModelError(file_, node_line(v), qualified(key), "unknown key");
+    if (!used(key)) fail_unknown(key, nearest_name(key, asked_));
   }
 }
 

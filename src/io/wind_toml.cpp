@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/nearest_name.hpp"
 #include "fdmkit/math/units.hpp"
 
 namespace fdmkit::io {
@@ -50,12 +51,30 @@ class Section {
     throw ModelError(file_, at, qualified(key), expected);
   }
 
+  // An absent required key: when an unread key is one slip from one of its spellings (another
+  // case, one typo), that key is the fault and is named as unknown.
+  [[noreturn]] void fail_missing(const std::vector<std::string>& names, std::string_view key,
+                                 const std::string& expected) const {
+    asked_.insert(asked_.end(), names.begin(), names.end());
+    for (auto&& [k, node] : t_)
+      if (!used(k.str()))
+        if (auto meant = nearest_name(k.str(), names, 1)) fail_unknown(k, *meant);
+    throw ModelError(file_, line(), qualified(key), expected);
+  }
+  [[noreturn]] void fail_missing(std::string_view key, const std::string& expected) const {
+    fail_missing({std::string(key)}, key, expected);
+  }
+
   const toml::node* take(std::string_view key) {
+    asked_.emplace_back(key);
     const toml::node* n = t_.get(key);
     if (n) used_.emplace_back(key);
     return n;
   }
-  bool has(std::string_view key) const { return t_.contains(key); }
+  bool has(std::string_view key) const {
+    asked_.emplace_back(key);
+    return t_.contains(key);
+  }
 
   std::optional<double> number(std::string_view key) {
     const toml::node* n = take(key);
@@ -113,26 +132,36 @@ class Section {
   double require_quantity(std::string_view base, const Units& units) {
     if (auto q = quantity(base, units)) return *q;
     std::string names;
-    for (const Unit& u : units)
-      names += (names.empty() ? "" : " or ") + std::string(base) + "_" + std::string(u.suffix);
-    throw ModelError(file_, line(), qualified(base), "missing: " + names);
+    std::vector<std::string> spellings;
+    for (const Unit& u : units) {
+      spellings.push_back(std::string(base) + "_" + std::string(u.suffix));
+      names += (names.empty() ? "" : " or ") + spellings.back();
+    }
+    fail_missing(spellings, base, "missing: " + names);
   }
 
   void reject_unknown() const {
-    for (auto&& [k, node] : t_) {
-      bool used = false;
-      for (const auto& u : used_) used = used || u == k.str();
-      if (!used)
-        throw ModelError(file_, static_cast<int>(k.source().begin.line), qualified(k.str()),
-                         "a known key (unknown key; see docs/wind-and-turbulence.md)");
-    }
+    for (auto&& [k, node] : t_)
+      if (!used(k.str())) fail_unknown(k, nearest_name(k.str(), asked_));
   }
 
  private:
+  bool used(std::string_view key) const {
+    for (const auto& u : used_)
+      if (u == key) return true;
+    return false;
+  }
+  [[noreturn]] void fail_unknown(const toml::key& k, const std::optional<std::string>& meant) const {
+    const std::string what = meant ? "a known key (unknown key; did you mean '" + *meant + "'? See docs/wind-and-turbulence.md)"
+                                   : std::string("a known key (unknown key; see docs/wind-and-turbulence.md)");
+    throw ModelError(file_, static_cast<int>(k.source().begin.line), qualified(k.str()), what);
+  }
+
   const toml::table& t_;
   std::string file_;
   std::string path_;
   std::vector<std::string> used_;
+  mutable std::vector<std::string> asked_;  // every name a reader asked for: what a typo is matched against
 };
 
 const toml::table* as_table(Section& parent, std::string_view key, const toml::node* n) {
@@ -143,7 +172,7 @@ const toml::table* as_table(Section& parent, std::string_view key, const toml::n
 WindShear parse_shear(Section& s) {
   WindShear sh;
   const auto profile = s.string("profile");
-  if (!profile) s.fail("profile", "missing: profile = \"linear\", \"power\" or \"log\"");
+  if (!profile) s.fail_missing("profile", "missing: profile = \"linear\", \"power\" or \"log\"");
   sh.ground_alt_msl_m = s.quantity("ground_alt_msl", kLength).value_or(0.0);
   if (*profile == "linear") {
     sh.profile = ShearProfile::Linear;
@@ -157,7 +186,7 @@ WindShear parse_shear(Section& s) {
     if (!(sh.height_ref_m > 0.0)) s.fail("height_ref_m", "a reference height > 0");
     if (sh.profile == ShearProfile::PowerLaw) {
       const auto p = s.number("exponent");
-      if (!p) s.fail("exponent", "missing: the power-law exponent p (1/7 is typical)");
+      if (!p) s.fail_missing("exponent", "missing: the power-law exponent p (1/7 is typical)");
       sh.exponent = *p;
     } else {
       sh.roughness_m = s.require_quantity("roughness", kLength);
@@ -208,7 +237,7 @@ DiscreteGust parse_gust(Section& s) {
 TurbulenceSpec parse_turbulence(Section& s) {
   TurbulenceSpec t;
   const auto model = s.string("model");
-  if (!model) s.fail("model", "missing: model = \"dryden\" or \"vonkarman\"");
+  if (!model) s.fail_missing("model", "missing: model = \"dryden\" or \"vonkarman\"");
   const auto form = turbulence_form_from(*model);
   if (!form) s.fail("model", "\"dryden\" or \"vonkarman\", got \"" + *model + "\"");
   t.form = *form;

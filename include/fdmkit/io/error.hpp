@@ -9,11 +9,12 @@ class ModelError : public std::runtime_error {
  public:
   ModelError(std::string file, int line, std::string key, const std::string& expected)
       : std::runtime_error(format(file, line, key, expected)),
-        file_(std::move(file)), line_(line), key_(std::move(key)) {}
+        file_(std::move(file)), line_(line), key_(std::move(key)), expected_(expected) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key() const { return key_; }
+  const std::string& expected() const { return expected_; }  // the text after "key '...': "
 
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
@@ -26,6 +27,7 @@ class ModelError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string key_;
+  std::string expected_;
 };
 
 // A run-time failure that is not the user's input (a solver that did not converge, an I/O failure).

@@ -52,18 +52,33 @@ class TomlSection {
   std::vector<TomlSection> sections(std::string_view key);  // array of tables
   const toml::node* raw(std::string_view key);              // marks the key used
 
-  // Throws for the first key that no reader asked for.
+  // Throws for the first key that no reader asked for, naming the nearest name it asked for
+  // (the same ignoring case first, then by edit distance) as the likely intended one.
   void reject_unknown() const;
 
   [[noreturn]] void fail(std::string_view key, const std::string& expected) const;
+  // The same at a given line: an element of a multi-line array.
+  [[noreturn]] void fail_at(int line, std::string_view key, const std::string& expected) const;
+  // For a required key or section that is absent. When a key of this table that no reader read
+  // is one slip away from it (another case, one typo: [initail], Ixx_kgm2), that key is the
+  // fault: it is named as unknown, with the missing name as the suggestion.
+  [[noreturn]] void fail_missing(std::string_view key, const std::string& expected) const;
 
  private:
   std::string qualified(std::string_view key) const;
   const toml::node* get(std::string_view key);
+  void ask_quantity(std::string_view base, Dim dim) const;
+  bool used(std::string_view key) const;
+  // The unknown-key error for `key`, suggesting `suggestion` when there is one.
+  [[noreturn]] void fail_unknown(const std::string& key, const std::optional<std::string>& suggestion) const;
+  [[noreturn]] void fail_missing_any(const std::vector<std::string>& names, std::string_view key,
+                                     const std::string& expected) const;
   const toml::table& table_;
   std::string file_;
   std::string path_;
   std::vector<std::string> used_;
+  // Every name a reader asked for, given or not (has() too): the names a typo is matched against.
+  mutable std::vector<std::string> asked_;
 };
 
 // Parses a TOML file; a syntax error becomes a ModelError with file and line.

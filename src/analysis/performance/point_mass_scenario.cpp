@@ -80,7 +80,7 @@ PointMassScenario load_point_mass_scenario(const std::string& path) {
   s.aircraft = std::move(src.aircraft);
 
   auto ini = root.section("initial");
-  if (!ini) root.fail("initial", "missing: give [initial] tas_mps, gamma_deg and alt_m");
+  if (!ini) root.fail_missing("initial", "missing: give [initial] tas_mps, gamma_deg and alt_m");
   s.initial.v = ini->require_quantity("tas", Dim::Speed);
   s.initial.gamma = ini->require_quantity("gamma", Dim::Angle);
   s.initial.h = ini->require_quantity("alt", Dim::Length);
@@ -95,7 +95,7 @@ PointMassScenario load_point_mass_scenario(const std::string& path) {
   ini->reject_unknown();
 
   auto ctl = root.section("controls");
-  if (!ctl) root.fail("controls", "missing: give [controls] thrust_frac and cl (or alpha_deg)");
+  if (!ctl) root.fail_missing("controls", "missing: give [controls] thrust_frac and cl (or alpha_deg)");
   PointMassSchedule& sch = s.schedule;
   sch.time_s = channel(*ctl, "time_s");
   sch.thrust_frac = channel(*ctl, "thrust_frac");
@@ -109,7 +109,7 @@ PointMassScenario load_point_mass_scenario(const std::string& path) {
     for (double a : channel(*ctl, key)) sch.alpha_rad.push_back(a * f);
     sch.alpha_zero_lift_rad = ctl->quantity("alpha_zero_lift", Dim::Angle).value_or(0.0);
   }
-  if (sch.thrust_frac.empty()) ctl->fail("thrust_frac", "missing: the fraction of the thrust available, 0 to 1");
+  if (sch.thrust_frac.empty()) ctl->fail_missing("thrust_frac", "missing: the fraction of the thrust available, 0 to 1");
   if (auto interp = ctl->string("interpolation")) {
     if (*interp == "step") sch.step = true;
     else if (*interp != "linear") ctl->fail("interpolation", "expected \"linear\" or \"step\"");
@@ -142,7 +142,7 @@ PointMassScenario load_point_mass_scenario(const std::string& path) {
   ctl->reject_unknown();
 
   auto sim = root.section("simulation");
-  if (!sim) root.fail("simulation", "missing: give [simulation] duration_s and dt_s");
+  if (!sim) root.fail_missing("simulation", "missing: give [simulation] duration_s and dt_s");
   s.duration_s = sim->require_quantity("duration", Dim::Time);
   s.dt_s = sim->require_quantity("dt", Dim::Time);
   if (!(s.duration_s > 0)) sim->fail(sim->quantity_key("duration", Dim::Time), "expected a duration > 0");
