@@ -50,7 +50,7 @@ const RegisterCommand reg{"atmosphere", [](CLI::App& app) {
   sub->add_option("--alt-m", args->alts, "Altitudes, comma separated")->required()->delimiter(',');
   sub->add_flag("--geopotential", args->geopotential, "The altitudes are geopotential");
   sub->add_option("--temperature-offset-k", args->dT, "Non-standard day temperature offset");
-  sub->add_option("--sea-level-pressure-pa", args->p0, "Non-standard sea-level pressure")->check(CLI::PositiveNumber);
+  sub->add_option("--sea-level-pressure-pa", args->p0, "Non-standard sea-level pressure")->check(positive());
   sub->add_flag("--json", args->json, "Print one JSON object");
   sub->callback([args] { atmosphere_command(*args); });
 }};

@@ -5,6 +5,7 @@
 
 #include "cli_util.hpp"
 #include "command_registry.hpp"
+#include "file_kind_check.hpp"
 #include "fdmkit/analysis/static_derivatives.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/model/dave_program.hpp"
@@ -127,7 +128,10 @@ void check_command(const CheckArgs& a) {
 const RegisterCommand reg{"check", [](CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   auto* sub = app.add_subcommand("check", "Validate an aircraft file and print its summary");
-  sub->add_option("aircraft", args->file, "Aircraft file (TOML)")->required()->check(CLI::ExistingFile);
+  sub->add_option("aircraft", args->file, "Aircraft file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->check(file_of_kind({FileKind::Aircraft}, "check"));
   sub->add_flag("--json", args->json, "Print one JSON object");
   sub->callback([args] { check_command(*args); });
 }};

@@ -159,7 +159,7 @@ const RegisterCommand reg{"deadreckon", [](CLI::App& app) {
   sub->add_option("--scenario", a->scenario, "Scenario that flew the CSV (default: the one its JSON sidecar names)")
       ->check(CLI::ExistingFile);
   sub->add_option("--wind-ned-mps", a->wind, "Wind estimate N,E,D for the flight model (default 0,0,0)");
-  sub->add_option("--interval-s", a->interval_s, "Spacing of the error table")->check(CLI::PositiveNumber);
+  sub->add_option("--interval-s", a->interval_s, "Spacing of the error table")->check(positive());
   sub->add_flag("--json", a->json, "Print one JSON object");
   sub->add_option("--plot", a->plot, "Write the error curves to this PNG (matplotlib)");
   sub->callback([a] { run(*a); });

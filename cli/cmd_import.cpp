@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_util.hpp"
 #include "command_registry.hpp"
 #include "fdmkit/io/datcom.hpp"
 #include "fdmkit/io/error.hpp"
@@ -224,7 +225,7 @@ const fdmkit::cli::RegisterCommand reg{
       dat->add_option("--case", o->case_number,
                       "DATCOM case that supplies the airframe tables (default: the last with a "
                       "static table)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(fdmkit::cli::non_negative());
       dat->add_flag("--json", o->json, "print the report as one JSON object");
       dat->callback([o] { run(*o); });
     }};

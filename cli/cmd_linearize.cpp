@@ -4,6 +4,7 @@
 #include "analysis_cli.hpp"
 #include "cli_util.hpp"
 #include "command_registry.hpp"
+#include "file_kind_check.hpp"
 #include "fdmkit/sim/simulation.hpp"
 
 namespace fdmkit::cli {
@@ -93,7 +94,9 @@ void run(const Args& a) {
 RegisterCommand reg{"linearize", [](CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("linearize", "Linear model A, B, C, D about the scenario's trim");
-  sub->add_option("scenario", args->scenario, "scenario file (TOML)")->required();
+  sub->add_option("scenario", args->scenario, "scenario file (TOML)")
+      ->required()
+      ->check(file_of_kind({FileKind::Scenario}, "linearize"));
   sub->add_flag("--json", args->json, "print one JSON object");
   sub->add_option("--out", args->out, "also write the JSON to this file");
   sub->add_option("--subset", args->subset, "full, longitudinal or lateral")->capture_default_str();

@@ -2,7 +2,9 @@
 // campaign on Dask, run by python/fdmkit/montecarlo.py with the native module of this build.
 #include <memory>
 
+#include "cli_util.hpp"
 #include "command_registry.hpp"
+#include "file_kind_check.hpp"
 #include "python_module.hpp"
 
 namespace fdmkit::cli {
@@ -18,13 +20,16 @@ struct McArgs {
 const RegisterCommand reg{"montecarlo", [](CLI::App& app) {
   auto a = std::make_shared<McArgs>();
   auto* sub = app.add_subcommand("montecarlo", "Run a Monte Carlo campaign on Dask (table, statistics, plots)");
-  sub->add_option("campaign", a->campaign, "Campaign file (TOML)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--workers", a->workers, "Local worker processes (default: every core)")->check(CLI::PositiveNumber);
+  sub->add_option("campaign", a->campaign, "Campaign file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->check(file_of_kind({FileKind::Campaign}, "montecarlo"));
+  sub->add_option("--workers", a->workers, "Local worker processes (default: every core)")->check(positive());
   sub->add_option("--scheduler", a->scheduler, "Address of a running Dask scheduler, e.g. tcp://host:8786");
   sub->add_option("--out", a->out, "Output directory (default: the campaign's output.dir, else out/<campaign>)");
-  sub->add_option("--runs", a->runs, "Override the number of runs")->check(CLI::PositiveNumber);
-  sub->add_option("--seed", a->seed, "Override the seed")->check(CLI::NonNegativeNumber);
-  sub->add_option("--chunk-size", a->chunk_size, "Runs per Dask task")->check(CLI::PositiveNumber);
+  sub->add_option("--runs", a->runs, "Override the number of runs")->check(positive());
+  sub->add_option("--seed", a->seed, "Override the seed")->check(non_negative());
+  sub->add_option("--chunk-size", a->chunk_size, "Runs per Dask task")->check(positive());
   sub->add_flag("--no-plots", a->no_plots, "Write the tables only");
   sub->add_flag("--json", a->json, "Print one JSON object");
   sub->callback([a] {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "file_kind_check.hpp"
 #include "python_module.hpp"
 #include "fdmkit/analysis/performance/point_mass_scenario.hpp"
 #include "fdmkit/analysis/performance/report.hpp"
@@ -43,7 +44,8 @@ struct Common {
 void add_common(CLI::App* sub, Common& c, bool altitude) {
   sub->add_option("params", c.params,
                   "performance parameter file (aircraft/perf/*.toml) or aircraft file (aircraft/*.toml)")
-      ->required();
+      ->required()
+      ->check(fdmkit::cli::file_of_kind({fdmkit::FileKind::PerformanceParameters, fdmkit::FileKind::Aircraft}, "perf " + sub->get_name()));
   sub->add_flag("--json", c.json, "print one JSON object instead of tables");
   sub->add_option("--plot", c.plot, "write the diagram to this PNG file (matplotlib)");
   sub->add_option("--weight-n", c.opt.weight_n, "aircraft weight, N (default: the gross weight)");
@@ -483,7 +485,9 @@ void ceiling_command(CLI::App* perf_app) {
 void simulate_command(CLI::App* perf_app) {
   auto c = std::make_shared<Common>();
   auto* sub = perf_app->add_subcommand("simulate", "run a 2-D point-mass scenario (model = \"point_mass\", scenarios/perf/)");
-  sub->add_option("scenario", c->params, "point-mass scenario (TOML), e.g. scenarios/perf/jet_climb.toml")->required();
+  sub->add_option("scenario", c->params, "point-mass scenario (TOML), e.g. scenarios/perf/jet_climb.toml")
+      ->required()
+      ->check(fdmkit::cli::file_of_kind({fdmkit::FileKind::PointMassScenario}, "perf simulate"));
   sub->add_flag("--json", c->json, "print one JSON object (summary and history) instead of tables");
   sub->add_option("--plot", c->plot, "write the time histories to this PNG file (matplotlib)");
   auto csv = std::make_shared<std::string>();

@@ -7,6 +7,7 @@
 
 #include "cli_util.hpp"
 #include "command_registry.hpp"
+#include "file_kind_check.hpp"
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
@@ -122,17 +123,20 @@ void run_command(const RunArgs& a) {
 const RegisterCommand reg{"run", [](CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* sub = app.add_subcommand("run", "Simulate a scenario; write CSV and a JSON sidecar");
-  sub->add_option("scenario", args->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
+  sub->add_option("scenario", args->scenario, "Scenario file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->check(file_of_kind({FileKind::Scenario}, "run"));
   sub->add_option("--out", args->out, "Output CSV (default: the scenario's, else out/<name>.csv)");
-  sub->add_option("--duration-s", args->duration_s, "Override the duration")->check(CLI::PositiveNumber);
-  sub->add_option("--dt-s", args->dt_s, "Override the integration step")->check(CLI::PositiveNumber);
+  sub->add_option("--duration-s", args->duration_s, "Override the duration")->check(positive());
+  sub->add_option("--dt-s", args->dt_s, "Override the integration step")->check(positive());
   sub->add_option("--integrator", args->integrator, "euler, ab2, ab3, rk4 or rk45");
   sub->add_flag("--json", args->json, "Print one JSON object");
   sub->add_flag("--realtime", args->realtime, "Run locked to the wall clock");
-  sub->add_option("--time-scale", args->time_scale, "With --realtime: multiple of real time")->check(CLI::PositiveNumber);
-  sub->add_option("--frame-rate-hz", args->frame_rate_hz, "With --realtime: frames per second")->check(CLI::PositiveNumber);
+  sub->add_option("--time-scale", args->time_scale, "With --realtime: multiple of real time")->check(positive());
+  sub->add_option("--frame-rate-hz", args->frame_rate_hz, "With --realtime: frames per second")->check(positive());
   sub->add_option("--flightgear", args->flightgear, "Send FlightGear native-FDM packets to HOST:PORT");
-  sub->add_option("--control-port", args->control_port, "Take control datagrams on 127.0.0.1:PORT")->check(CLI::Range(0, 65535));
+  sub->add_option("--control-port", args->control_port, "Take control datagrams on 127.0.0.1:PORT")->check(number_in(0, 65535));
   sub->add_flag("--lockstep", args->lockstep, "Wait for one control datagram before every frame");
   sub->callback([args] { run_command(*args); });
 }};

@@ -11,6 +11,7 @@
 #include "analysis_cli.hpp"
 #include "cli_util.hpp"
 #include "command_registry.hpp"
+#include "file_kind_check.hpp"
 #include "python_module.hpp"
 #include "fdmkit/analysis/stability_report.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
@@ -66,7 +67,9 @@ void run(const Args& a) {
 RegisterCommand reg{"stability", [](CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("stability", "Static margin, neutral point and the elevator-to-trim method");
-  sub->add_option("aircraft", args->aircraft, "aircraft file (TOML)")->required();
+  sub->add_option("aircraft", args->aircraft, "aircraft file (TOML)")
+      ->required()
+      ->check(file_of_kind({FileKind::Aircraft}, "stability"));
   sub->add_flag("--json", args->json, "print one JSON object");
   sub->add_option("--plot", args->plot, "write elevator-to-trim and slope-against-CG plots to this PNG");
   sub->add_option("--tas-mps", args->tas_mps, "true airspeed of the reference condition, m/s");

@@ -3,6 +3,7 @@
 #include "analysis_cli.hpp"
 #include "cli_util.hpp"
 #include "command_registry.hpp"
+#include "file_kind_check.hpp"
 
 namespace fdmkit::cli {
 namespace {
@@ -50,7 +51,9 @@ void run(const Args& a) {
 RegisterCommand reg{"trim", [](CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("trim", "Trim the scenario's aircraft at its [trim] condition");
-  sub->add_option("scenario", args->scenario, "scenario file (TOML)")->required();
+  sub->add_option("scenario", args->scenario, "scenario file (TOML)")
+      ->required()
+      ->check(file_of_kind({FileKind::Scenario}, "trim"));
   sub->add_flag("--json", args->json, "print one JSON object");
   sub->add_option("--out", args->out, "also write the JSON to this file");
   sub->callback([args] { run(*args); });

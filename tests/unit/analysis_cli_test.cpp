@@ -78,7 +78,7 @@ TEST(AnalysisCli, FailedTrimSaysWhy) {
       << "[environment]\nearth = 'flat'\n[initial]\nalt_msl_m = 0.0\n[trim]\ntas_mps = 8.0\n";
   }
   const Result r = run("trim " + tmp);
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 1);  // the analysis failed on valid input (docs/errors.md, Exit status)
   EXPECT_NE(r.out.find("below the stall speed"), std::string::npos) << r.out;
   std::filesystem::remove(tmp);
 }

@@ -32,18 +32,130 @@ nlohmann::json one_object(const std::string& out) {
 
 TEST(Cli, UnknownFlagIsRefusedWithAClearMessage) {
   const Result r = run_cli("check aircraft/aerosonde.toml --no-such-flag");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("--no-such-flag"), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "fdmkit: error: unknown option '--no-such-flag' for fdmkit check (see fdmkit check --help)\n");
   const Result top = run_cli("--no-such-flag");
-  EXPECT_NE(top.status, 0);
-  EXPECT_NE(top.err.find("--no-such-flag"), std::string::npos) << top.err;
+  EXPECT_EQ(top.status, 2);
+  EXPECT_EQ(top.err, "fdmkit: error: unknown option '--no-such-flag' (see fdmkit --help)\n");
+}
+
+// Before: "The following arguments were not expected: 5 --durration-s" and status 109.
+TEST(Cli, AMisspeltFlagIsNamedWithTheFlagMeant) {
+  const Result r = run_cli("run scenarios/aerosonde_cruise.toml --durration-s 5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "fdmkit: error: unknown option '--durration-s' for fdmkit run; did you mean '--duration-s'? "
+                   "(see fdmkit run --help)\n");
+  const Result eq = run_cli("run scenarios/aerosonde_cruise.toml --Duration-s=5");
+  EXPECT_EQ(eq.status, 2);
+  EXPECT_NE(eq.err.find("unknown option '--Duration-s' for fdmkit run; did you mean '--duration-s'?"), std::string::npos)
+      << eq.err;
+  const Result sub = run_cli("perf stall aircraft/perf/jet_transport.toml --wieght-n 7e5");
+  EXPECT_EQ(sub.status, 2);
+  EXPECT_NE(sub.err.find("unknown option '--wieght-n' for fdmkit perf stall; did you mean '--weight-n'?"),
+            std::string::npos)
+      << sub.err;
 }
 
 TEST(Cli, UnknownCommandNamesTheCommands) {
   const Result r = run_cli("fly");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("unknown command 'fly'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown command 'fly'; the commands are: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("run"), std::string::npos) << r.err;
+  const Result near = run_cli("trmi scenarios/aerosonde_trim.toml");
+  EXPECT_EQ(near.status, 2);
+  EXPECT_NE(near.err.find("unknown command 'trmi'; did you mean 'trim'? The commands are: "), std::string::npos)
+      << near.err;
+}
+
+// Before: "--duration-s: Value -5 not in range 0.000000 to 1797...(309 digits).000000", status 105.
+TEST(Cli, AnOptionOutOfRangeSaysTheRangeAndTheValue) {
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"run scenarios/aerosonde_cruise.toml --duration-s -5", "--duration-s must be > 0 (got -5)"},
+      {"run scenarios/aerosonde_cruise.toml --dt-s 0", "--dt-s must be > 0 (got 0)"},
+      {"run scenarios/aerosonde_cruise.toml --realtime --time-scale -1", "--time-scale must be > 0 (got -1)"},
+      {"run scenarios/aerosonde_cruise.toml --frame-rate-hz 0", "--frame-rate-hz must be > 0 (got 0)"},
+      {"run scenarios/aerosonde_cruise.toml --control-port 70000", "--control-port must be in [0, 65535] (got 70000)"},
+      {"atmosphere --alt-m 0 --sea-level-pressure-pa abc", "--sea-level-pressure-pa must be a number > 0 (got 'abc')"},
+      {"montecarlo campaigns/sphere_impact.toml --runs 0", "--runs must be > 0 (got 0)"},
+      {"montecarlo campaigns/sphere_impact.toml --workers -2", "--workers must be > 0 (got -2)"},
+      {"montecarlo campaigns/sphere_impact.toml --seed -1", "--seed must be >= 0 (got -1)"},
+      {"montecarlo campaigns/sphere_impact.toml --chunk-size 0", "--chunk-size must be > 0 (got 0)"},
+      {"deadreckon README.md --interval-s 0", "--interval-s must be > 0 (got 0)"},
+      {"import datcom x.out --out y.toml --case -1", "--case must be >= 0 (got -1)"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run_cli(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_EQ(r.err, std::string("fdmkit: error: ") + c.message + "\n") << c.args;
+  }
+}
+
+// Before: run said "key 'aircraft': missing required key (a string)", check "key 'mass': missing
+// section [mass]".
+TEST(Cli, AFileOfAnotherKindIsNamedWithTheCommandThatTakesIt) {
+  const Result run = run_cli("run aircraft/aerosonde.toml");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "fdmkit: error: aircraft/aerosonde.toml: this is an aircraft file (it has [mass] and "
+                     "[reference]), but fdmkit run takes a scenario file; give it to fdmkit check, stability or perf\n");
+  const Result check = run_cli("check scenarios/aerosonde_cruise.toml");
+  EXPECT_EQ(check.status, 2);
+  EXPECT_EQ(check.err, "fdmkit: error: scenarios/aerosonde_cruise.toml: this is a scenario file (it has aircraft = "
+                       "and [initial]), but fdmkit check takes an aircraft file; give it to fdmkit run, trim, "
+                       "linearize or modes\n");
+  const Result perf = run_cli("perf stall scenarios/perf/jet_climb.toml");
+  EXPECT_EQ(perf.status, 2);
+  EXPECT_NE(perf.err.find("this is a point-mass scenario file (it has parameters = and [simulation]), but fdmkit "
+                          "perf stall takes a performance parameter file or an aircraft file; give it to fdmkit perf "
+                          "simulate"),
+            std::string::npos)
+      << perf.err;
+  for (const char* args : {"trim aircraft/navion.toml", "modes aircraft/navion.toml", "linearize aircraft/navion.toml",
+                           "stability scenarios/navion_trim.toml --tas-mps 50", "montecarlo scenarios/sphere_launch.toml",
+                           "perf simulate aircraft/perf/jet_transport.toml"}) {
+    const Result r = run_cli(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(": this is "), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+// The exit statuses of docs/errors.md, each exactly: 0 success, 1 the analysis or run failed,
+// 2 bad input (file or command line; CLI11's own 100-115 are not used). Status 3 (an internal
+// error) has no input that reaches it.
+TEST(Cli, ExitStatusesAreTheDocumentedOnes) {
+  for (const char* ok : {"--help", "run --help", "perf stall --help", "--version", "check aircraft/aerosonde.toml"})
+    EXPECT_EQ(run_cli(ok).status, 0) << ok;
+  for (const char* bad : {"", "fly", "--no-such-flag", "run", "run no/such/scenario.toml",
+                          "run scenarios/aerosonde_cruise.toml --duration-s", "run scenarios/aerosonde_cruise.toml a b",
+                          "run scenarios/aerosonde_cruise.toml --duration-s x", "atmosphere --alt-m 90000",
+                          "check aircraft/perf/jet_transport.toml", "plot no/such.csv --out x.png"})
+    EXPECT_EQ(run_cli(bad).status, 2) << bad;
+}
+
+TEST(Cli, AFailedTrimExitsWithOne) {
+  testing::TempDir dir("cli_trim_fails");
+  const std::string s = dir.write("slow.toml", "aircraft = '" + testing::source_dir() + "/aircraft/aerosonde.toml'\n"
+                                  "duration_s = 1.0\ndt_s = 0.01\n[environment]\nearth = 'flat'\n[initial]\n"
+                                  "alt_msl_m = 0.0\n[trim]\ntas_mps = 8.0\n");
+  const Result trim = run_cli("trim '" + s + "'");
+  EXPECT_EQ(trim.status, 1) << trim.out << trim.err;
+  const Result run = run_cli("run '" + s + "' --out '" + dir.file("o.csv") + "'");
+  EXPECT_EQ(run.status, 1) << run.out << run.err;  // run starts from the trim, which fails
+}
+
+TEST(Cli, ARunThatGoesNonFiniteExitsWithOne) {
+  testing::TempDir dir("cli_non_finite");
+  // A drag coefficient of 1e300 is finite (valid input) but the drag overflows within a step.
+  const std::string a = dir.write("a.toml", testing::replace_line(testing::read_text(testing::source_dir() +
+                                                                                      "/aircraft/aerosonde.toml"),
+                                                                  "CD0 =", "CD0 = 1e300"));
+  const std::string s = dir.write("s.toml", "aircraft = '" + a + "'\nduration_s = 1.0\ndt_s = 0.01\n"
+                                  "[environment]\nearth = 'flat'\n[initial]\nalt_msl_m = 100.0\ntas_mps = 22.0\n");
+  const Result r = run_cli("run '" + s + "' --out '" + dir.file("o.csv") + "'");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("non-finite"), std::string::npos) << r.err;
 }
 
 // US 1976 at 0 and 11000 m geometric: T = 288.15 K and, at the geopotential height
@@ -62,7 +174,7 @@ TEST(Cli, AtmosphereJsonIsOneObject) {
 
 TEST(Cli, AtmosphereOutsideTheStandardFails) {
   const Result r = run_cli("atmosphere --alt-m 90000 --json");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--alt-m"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");  // no half-printed JSON
 }
@@ -110,7 +222,7 @@ TEST(Cli, CheckOfABadAircraftNamesFileLineAndKey) {
                                         "mass_kg", "mass_kg = -11.0"));
   const int line = testing::lines_starting_with(testing::read_text(bad), "mass_kg")[0];
   const Result r = run_cli("check '" + bad + "'");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(bad + ":" + std::to_string(line) + ": key 'mass.mass_kg'"), std::string::npos) << r.err;
 }
 
@@ -122,7 +234,7 @@ TEST(Cli, RunOfABadScenarioNamesFileLineAndKey) {
   const std::string bad = dir.write("bad_scenario.toml", text);
   const int line = testing::lines_starting_with(text, "dt_s")[0];
   const Result r = run_cli("run '" + bad + "' --out '" + dir.file("out.csv") + "'");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(bad + ":" + std::to_string(line) + ": key 'dt_s': expected a time step > 0"),
             std::string::npos)
       << r.err;
