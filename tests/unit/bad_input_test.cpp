@@ -100,6 +100,11 @@ struct Case {
   const char* at_line = "";  // for At::Line
 };
 
+// Printed as its id: without it gtest prints a parameter as its bytes ("64-byte object <F1-46
+// ...>", pointers that change from run to run), and gtest_discover_tests puts that text into
+// every ctest name.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.id; }
+
 const std::vector<Case>& catalogue() {
   static const std::string kEightMoreTanks = eight_more_tanks();
   static const std::vector<Case> cases = {
@@ -141,11 +146,15 @@ const std::vector<Case>& catalogue() {
        "aero.stall.hysteresis_deg", "expected a hysteresis band > 0 and below the stall angle", At::Line, "hysteresis_deg"},
       {"ground-effect-without-polar", Base::Aircraft, "[aero.stall]", "[aero.ground_effect]\n[aero.stall]",
        "aero.ground_effect.lift_factor", "the closed-form lift factor needs [aero.polar]", At::Line, "[aero.ground_effect]"},
+      {"key-wrong-case", Base::Aircraft, "ixx_kgm2", "Ixx_kgm2 = 0.8244", "mass.Ixx_kgm2",
+       "unknown key; did you mean 'ixx_kgm2'? (names are case-sensitive)"},
       {"toml-syntax", Base::Aircraft, "mass_kg", "mass_kg = = 11.0", "", "TOML syntax error"},
       {"non-monotonic-breakpoints", Base::AircraftWithTable, "alpha_deg =", "alpha_deg = [-10.0, 10.0, 0.0]",
        "aero.table.alpha_deg", "breakpoints must be strictly increasing"},
       {"table-wrong-size", Base::AircraftWithTable, "values =", "values = [0.01, 0.0]", "aero.table.values",
        "wrong table size: dimension 1 ('alpha_deg') has 3 breakpoints but 2 values"},
+      {"table-non-finite", Base::AircraftWithTable, "values =", "values = [0.01, nan, 0.01]", "aero.table.values",
+       "expected finite numbers, got nan at values[1] (in [[aero.table]] 1 of 1: CD over alpha_deg)"},
       {"table-unknown-input", Base::AircraftWithTable, "inputs =", "inputs = [\"alpha_grad\"]", "aero.table.inputs",
        "unknown input 'alpha_grad'"},
       {"engine-unknown-type", Base::Aircraft, "type = \"electric_propeller\"", "type = \"rocket\"", "engine.type",
@@ -179,6 +188,10 @@ const std::vector<Case>& catalogue() {
       // --- scenario files ---
       {"unknown-aircraft-path", Base::Scenario, "aircraft =", "aircraft = \"no/such/plane.toml\"", "aircraft",
        "aircraft file not found"},
+      {"unknown-section", Base::Scenario, "[initial]", "[initail]", "initail",
+       "unknown section [initail]; did you mean [initial]?"},
+      {"unknown-key-near-miss", Base::Scenario, "duration_s", "durration_s = 60.0", "durration_s",
+       "unknown key; did you mean 'duration_s'?"},
       {"unknown-integrator", Base::Scenario, "integrator =", "integrator = \"rk5\"", "integrator",
        "unknown integrator 'rk5'; expected euler, ab2, ab3, rk4 or rk45"},
       {"dt-zero", Base::Scenario, "dt_s", "dt_s = 0.0", "dt_s", "expected a time step > 0"},
@@ -347,6 +360,11 @@ TEST(BadInputFiles, MissingFilesAreNamed) {
       EXPECT_NE(std::string(e.what()).find("open"), std::string::npos) << e.what();
     }
   }
+}
+
+// The parameters print as their ids, so that the test list (and ctest's names) read.
+TEST(BadInputFiles, CasesPrintAsTheirIds) {
+  for (const Case& c : catalogue()) EXPECT_EQ(::testing::PrintToString(c), c.id);
 }
 
 // docs/errors.md lists exactly the cases above (rows of the form "| `id` | ...").
