@@ -23,7 +23,9 @@ std::optional<TrimRequest> parse_trim_section(TomlSection& root) {
   if (auto v = sec->quantity("eas", Dim::Speed)) { req.airspeed_kind = AirspeedKind::Eas; req.airspeed = *v; ++speeds; }
   if (auto v = sec->number("mach")) { req.airspeed_kind = AirspeedKind::Mach; req.airspeed = *v; ++speeds; }
   if (req.kind != TrimKind::OnGround) {
-    if (speeds != 1) sec->fail("tas_mps", "give the airspeed once: tas_*, cas_*, eas_* (e.g. tas_mps, cas_kt) or mach");
+    const std::string once = "give the airspeed once: tas_*, cas_*, eas_* (e.g. tas_mps, cas_kt) or mach";
+    if (speeds == 0) sec->fail_missing("tas_mps", once);  // names a misspelt tsa_mps
+    if (speeds != 1) sec->fail("tas_mps", once);
     if (!(req.airspeed > 0.0)) sec->fail("tas_mps", "expected an airspeed > 0");
   }
   req.alt_msl_m = sec->quantity("alt_msl", Dim::Length);

@@ -44,6 +44,7 @@ class Section {
   // For a key that is missing because of another one: the line of that other quantity.
   [[noreturn]] void fail_near(std::string_view base, const Units& units, std::string_view key,
                               const std::string& expected) const {
+    blame_near_miss({std::string(key)});  // `key` is missing: a misspelling of it is the fault
     int at = line();
     for (const Unit& u : units)
       if (has(std::string(base) + "_" + std::string(u.suffix)))
@@ -55,10 +56,7 @@ class Section {
   // case, one typo), that key is the fault and is named as unknown.
   [[noreturn]] void fail_missing(const std::vector<std::string>& names, std::string_view key,
                                  const std::string& expected) const {
-    asked_.insert(asked_.end(), names.begin(), names.end());
-    for (auto&& [k, node] : t_)
-      if (!used(k.str()))
-        if (auto meant = nearest_name(k.str(), names, 1)) fail_unknown(k, *meant);
+    blame_near_miss(names);
     throw ModelError(file_, line(), qualified(key), expected);
   }
   [[noreturn]] void fail_missing(std::string_view key, const std::string& expected) const {
@@ -146,6 +144,13 @@ class Section {
   }
 
  private:
+  // Throws for an unread key one slip (another case, one edit) from one of `names`, which are missing.
+  void blame_near_miss(const std::vector<std::string>& names) const {
+    asked_.insert(asked_.end(), names.begin(), names.end());
+    for (auto&& [k, node] : t_)
+      if (!used(k.str()))
+        if (auto meant = nearest_name(k.str(), names, 1)) fail_unknown(k, *meant);
+  }
   bool used(std::string_view key) const {
     for (const auto& u : used_)
       if (u == key) return true;

@@ -62,6 +62,16 @@ TEST(SensorsToml, UnitsAxesAndDefaults) {
   EXPECT_EQ(empty.imu.gyro_noise, Vec3::Zero());
 }
 
+// Before: "unknown key" alone (the absent per-axis keys were never asked for, so no name was known).
+TEST(SensorsToml, AMisspeltKeyIsNamedWithTheKeyMeant) {
+  EXPECT_NE(message("gyro_bais_degps = 0.1\n").find("sensors.gyro_bais_degps': unknown key; did you mean 'gyro_bias_degps'?"),
+            std::string::npos)
+      << message("gyro_bais_degps = 0.1\n");
+  EXPECT_NE(message("gps_rtae_hz = 5.0\n").find("sensors.gps_rtae_hz': unknown key; did you mean 'gps_rate_hz'?"),
+            std::string::npos)
+      << message("gps_rtae_hz = 5.0\n");
+}
+
 TEST(SensorsToml, BadKeysNameTheKeyAndWhatWasExpected) {
   EXPECT_NE(message("gyro_bais_degps = 0.1\n").find("sensors.gyro_bais_degps': unknown key"), std::string::npos);
   EXPECT_NE(message("gyro_noise_degps = -0.1\n").find("standard deviation >= 0"), std::string::npos);

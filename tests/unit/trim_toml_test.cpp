@@ -77,6 +77,15 @@ TEST(TrimToml, ErrorsNameTheKey) {
             std::string::npos);
 }
 
+// Before: "key 'trim.tas_mps': give the airspeed once ..." and "key 'trim.headnig_deg': unknown key".
+TEST(TrimToml, AMisspeltKeyIsNamedWithTheKeyMeant) {
+  EXPECT_EQ(error_of("[trim]\ntsa_mps = 20.0\n"), "test.toml:2: key 'trim.tsa_mps': unknown key; did you mean 'tas_mps'?");
+  EXPECT_EQ(error_of("[trim]\ntas_mps = 20.0\nheadnig_deg = 90.0\n"),
+            "test.toml:3: key 'trim.headnig_deg': unknown key; did you mean 'heading_deg'?");
+  EXPECT_EQ(error_of("[trim]\nTAS_mps = 20.0\n"),
+            "test.toml:2: key 'trim.TAS_mps': unknown key; did you mean 'tas_mps'? (names are case-sensitive)");
+}
+
 TEST(TrimToml, ApplyTrimSetsTheInitialConditionAndControls) {
   Scenario s;
   s.initial.position = Geodetic{0.1, 0.2, 100.0};

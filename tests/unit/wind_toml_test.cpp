@@ -139,5 +139,15 @@ TEST(WindToml, Errors) {
   expect_error("[wind]\nfile = \"no_such_winds.csv\"\n", 2, "wind.file", "no file at");
 }
 
+// Before: "missing: from_deg" for the first (blaming the key that is there under another
+// spelling), "unknown key" with no name for the second.
+TEST(WindToml, AMisspeltKeyIsNamedWithTheKeyMeant) {
+  expect_error("[wind]\nspeed_kt = 20\nform_deg = 270\n", 3, "wind.form_deg",
+               "a known key (unknown key; did you mean 'from_deg'? See docs/wind-and-turbulence.md)");
+  expect_error("[wind]\nsteady_ned_mps = [1, 0, 0]\n[wind.turbulence]\nmodel = \"dryden\"\nseverity = \"light\"\n"
+               "sede = 3\n",
+               6, "wind.turbulence.sede", "did you mean 'seed'?");
+}
+
 }  // namespace
 }  // namespace fdmkit
