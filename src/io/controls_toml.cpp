@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "fdmkit/dynamics/controls.hpp"
+#include "fdmkit/io/nearest_name.hpp"
 
 namespace fdmkit {
 namespace {
@@ -38,11 +40,14 @@ void reject_unknown_channels(TomlSection& sec) {
       const std::string base = key.substr(0, at);
       bool known = false;
       std::string names;
+      std::vector<std::string> bases;
       for (int c = 0; c < kControlCount; ++c) {
         known = known || channel(c).base == base;
         names += (names.empty() ? "" : " ") + channel(c).base;
+        bases.emplace_back(channel(c).base);
       }
-      if (!known) sec.fail(key, "unknown control channel '" + base + "'; expected one of: " + names);
+      if (!known)
+        sec.fail(key, "unknown control channel '" + base + "'; expected one of: " + names + did_you_mean(base, bases));
       break;
     }
   }

@@ -7,6 +7,7 @@
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/daveml_aircraft.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/nearest_name.hpp"
 #include "fdmkit/io/sensors_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/io/trim_toml.hpp"
@@ -135,6 +136,16 @@ std::string control_names_list() {
   std::string s;
   for (auto n : kControlNames) s += (s.empty() ? "" : ", ") + std::string(n);
   return s + " (angles also as _deg)";
+}
+
+// Every control key control_key() takes: the names and, for angles, their _deg forms.
+std::vector<std::string> control_key_names() {
+  std::vector<std::string> out;
+  for (auto n : kControlNames) {
+    out.emplace_back(n);
+    if (n.size() > 4 && n.substr(n.size() - 4) == "_rad") out.push_back(std::string(n.substr(0, n.size() - 4)) + "_deg");
+  }
+  return out;
 }
 
 void check_limits(const AircraftModel& m, Control c, double v, const TomlSection& sec, const std::string& key) {
@@ -278,7 +289,9 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
   if (auto ctl = root.section("controls")) {
     for (const std::string& key : ctl->keys()) {
       auto ck = control_key(key);
-      if (!ck) ctl->fail(key, "unknown control channel; expected one of " + control_names_list());
+      if (!ck)
+        ctl->fail(key, "unknown control channel; expected one of " + control_names_list() +
+                           did_you_mean(key, control_key_names()));
       const double v = ctl->require_number(key) * ck->second;
       check_limits(*s.aircraft, ck->first, v, *ctl, key);
       s.base_controls[ck->first] = v;

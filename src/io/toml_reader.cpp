@@ -204,7 +204,8 @@ const toml::node* TomlSection::get(std::string_view key) {
 }
 
 void TomlSection::ask_quantity(std::string_view base, Dim dim) const {
-  for (const auto& u : units_for(dim)) asked_.push_back(std::string(base) + "_" + std::string(u.suffix));
+  const auto names = quantity_names(base, dim);
+  asked_.insert(asked_.end(), names.begin(), names.end());
 }
 
 bool TomlSection::used(std::string_view key) const {

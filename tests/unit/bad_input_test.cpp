@@ -208,6 +208,8 @@ const std::vector<Case>& catalogue() {
        "controls.throttle_frac", "control out of range", At::Line, "throttle_frac"},
       {"unknown-control", Base::Scenario, "[trim]", "[controls]\nelevon_deg = -7.1\n[trim]", "controls.elevon_deg",
        "unknown control channel", At::Line, "elevon_deg"},
+      {"unknown-control-suggestion", Base::Scenario, "[trim]", "[controls]\nelevatr_deg = -7.1\n[trim]",
+       "controls.elevatr_deg", "(angles also as _deg); did you mean 'elevator_deg'?", At::Line, "elevatr_deg"},
       {"initial-key-set-by-trim", Base::Scenario, "psi_deg", "theta_deg = 2.73", "initial.theta_deg",
        "set by the [trim] section"},
       {"failure-unknown-engine", Base::Scenario, "[trim]",
@@ -359,6 +361,22 @@ TEST(BadInputFiles, MissingFilesAreNamed) {
       EXPECT_EQ(std::string(e.what()).rfind(missing, 0), 0u) << e.what();
       EXPECT_NE(std::string(e.what()).find("open"), std::string::npos) << e.what();
     }
+  }
+}
+
+// controls-unknown-channel's message ends with the channel meant, after the list of channels.
+TEST(BadInputFiles, AMisspeltChannelEndsWithTheChannelMeant) {
+  testing::TempDir dir("bad_channel");
+  const std::string path = dir.write(
+      "a.toml", replace_line(read_text(source_dir() + "/aircraft/aerosonde.toml"), "elevator_limits_deg",
+                             "elevator_limits_deg = [-30.0, 30.0]\nelevater_rate_limit_degps = 60.0"));
+  try {
+    load_aircraft(path);
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    const std::string msg = e.what(), tail = "; did you mean 'elevator'?";
+    ASSERT_GE(msg.size(), tail.size());
+    EXPECT_EQ(msg.substr(msg.size() - tail.size()), tail) << msg;
   }
 }
 
