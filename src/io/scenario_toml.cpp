@@ -7,6 +7,7 @@
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/daveml_aircraft.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/nearest_name.hpp"
 #include "fdmkit/io/sensors_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/io/trim_toml.hpp"
@@ -137,6 +138,16 @@ std::string control_names_list() {
   return s + " (angles also as _deg)";
 }
 
+// Every control key control_key() takes: the names and, for angles, their _deg forms.
+std::vector<std::string> control_key_names() {
+  std::vector<std::string> out;
+  for (auto n : kControlNames) {
+    out.emplace_back(n);
+    if (n.size() > 4 && n.substr(n.size() - 4) == "_rad") out.push_back(std::string(n.substr(0, n.size() - 4)) + "_deg");
+  }
+  return out;
+}
+
 void check_limits(const AircraftModel& m, Control c, double v, const TomlSection& sec, const std::string& key) {
   const int i = static_cast<int>(c);
   if (v < m.limits.lo[i] - 1e-12 || v > m.limits.hi[i] + 1e-12)
@@ -175,7 +186,7 @@ void parse_input(TomlSection& sec, Scenario& s) {
     sig.kind = SignalKind::PiecewiseLinear;
     auto t = sec.numbers("times_s");
     auto v = sec.numbers("values");
-    if (!t || t->empty()) sec.fail("times_s", "missing breakpoint times");
+    if (!t || t->empty()) sec.fail_missing("times_s", "missing breakpoint times");
     if (!v || v->size() != t->size()) sec.fail("values", "expected as many values as times_s");
     for (std::size_t i = 1; i < t->size(); ++i)
       if (!((*t)[i] > (*t)[i - 1])) sec.fail("times_s", "times must be strictly increasing");
@@ -251,7 +262,7 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
     ground_given = env->has_quantity("ground_alt_msl");
     parse_environment(*env, s.env, s.ground_alt_msl);
   } else {
-    root.fail("environment", "missing section [environment] (earth, gravity, atmosphere)");
+    root.fail_missing("environment", "missing section [environment] (earth, gravity, atmosphere)");
   }
   // Scenario-specific DAVE-ML inputs (autopilot modes and commands) on a copy of the model; after
   // the environment, whose ellipsoid a cross-track input measures on.
@@ -262,7 +273,7 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
   }
 
   auto init = root.section("initial");
-  if (!init) root.fail("initial", "missing section [initial]");
+  if (!init) root.fail_missing("initial", "missing section [initial]");
   if (s.env.earth.shape == EarthShape::Flat) {
     // The flat Earth's origin is the start point unless the scenario moves it.
     s.env.earth.flat_origin.lat = init->quantity("lat", Dim::Angle).value_or(0.0);
@@ -278,7 +289,9 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
   if (auto ctl = root.section("controls")) {
     for (const std::string& key : ctl->keys()) {
       auto ck = control_key(key);
-      if (!ck) ctl->fail(key, "unknown control channel; expected one of " + control_names_list());
+      if (!ck)
+        ctl->fail(key, "unknown control channel; expected one of " + control_names_list() +
+                           did_you_mean(key, control_key_names()));
       const double v = ctl->require_number(key) * ck->second;
       check_limits(*s.aircraft, ck->first, v, *ctl, key);
       s.base_controls[ck->first] = v;

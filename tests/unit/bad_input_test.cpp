@@ -92,6 +92,11 @@ struct Case {
   const char* at_line = "";  // for At::Line
 };
 
+// Printed as its id: without it gtest prints a parameter as its bytes ("64-byte object <F1-46
+// ...>", pointers that change from run to run), and gtest_discover_tests puts that text into
+// every ctest name.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.id; }
+
 const std::vector<Case>& catalogue() {
   static const std::vector<Case> cases = {
       // --- aircraft files ---
@@ -132,11 +137,15 @@ const std::vector<Case>& catalogue() {
        "aero.stall.hysteresis_deg", "expected a hysteresis band > 0 and below the stall angle", At::Line, "hysteresis_deg"},
       {"ground-effect-without-polar", Base::Aircraft, "[aero.stall]", "[aero.ground_effect]\n[aero.stall]",
        "aero.ground_effect.lift_factor", "the closed-form lift factor needs [aero.polar]", At::Line, "[aero.ground_effect]"},
+      {"key-wrong-case", Base::Aircraft, "ixx_kgm2", "Ixx_kgm2 = 0.8244", "mass.Ixx_kgm2",
+       "unknown key; did you mean 'ixx_kgm2'? (names are case-sensitive)"},
       {"toml-syntax", Base::Aircraft, "mass_kg", "mass_kg = = 11.0", "", "TOML syntax error"},
       {"non-monotonic-breakpoints", Base::AircraftWithTable, "alpha_deg =", "alpha_deg = [-10.0, 10.0, 0.0]",
        "aero.table.alpha_deg", "breakpoints must be strictly increasing"},
       {"table-wrong-size", Base::AircraftWithTable, "values =", "values = [0.01, 0.0]", "aero.table.values",
        "wrong table size: dimension 1 ('alpha_deg') has 3 breakpoints but 2 values"},
+      {"table-non-finite", Base::AircraftWithTable, "values =", "values = [0.01, nan, 0.01]", "aero.table.values",
+       "expected finite numbers, got nan at values[1] (in [[aero.table]] 1 of 1: CD over alpha_deg)"},
       {"table-unknown-input", Base::AircraftWithTable, "inputs =", "inputs = [\"alpha_grad\"]", "aero.table.inputs",
        "unknown input 'alpha_grad'"},
       {"engine-unknown-type", Base::Aircraft, "type = \"electric_propeller\"", "type = \"rocket\"", "engine.type",
@@ -168,6 +177,10 @@ const std::vector<Case>& catalogue() {
       // --- scenario files ---
       {"unknown-aircraft-path", Base::Scenario, "aircraft =", "aircraft = \"no/such/plane.toml\"", "aircraft",
        "aircraft file not found"},
+      {"unknown-section", Base::Scenario, "[initial]", "[initail]", "initail",
+       "unknown section [initail]; did you mean [initial]?"},
+      {"unknown-key-near-miss", Base::Scenario, "duration_s", "durration_s = 60.0", "durration_s",
+       "unknown key; did you mean 'duration_s'?"},
       {"unknown-integrator", Base::Scenario, "integrator =", "integrator = \"rk5\"", "integrator",
        "unknown integrator 'rk5'; expected euler, ab2, ab3, rk4 or rk45"},
       {"dt-zero", Base::Scenario, "dt_s", "dt_s = 0.0", "dt_s", "expected a time step > 0"},
@@ -184,6 +197,8 @@ const std::vector<Case>& catalogue() {
        "controls.throttle_frac", "control out of range", At::Line, "throttle_frac"},
       {"unknown-control", Base::Scenario, "[trim]", "[controls]\nelevon_deg = -7.1\n[trim]", "controls.elevon_deg",
        "unknown control channel", At::Line, "elevon_deg"},
+      {"unknown-control-suggestion", Base::Scenario, "[trim]", "[controls]\nelevatr_deg = -7.1\n[trim]",
+       "controls.elevatr_deg", "(angles also as _deg); did you mean 'elevator_deg'?", At::Line, "elevatr_deg"},
       {"initial-key-set-by-trim", Base::Scenario, "psi_deg", "theta_deg = 2.73", "initial.theta_deg",
        "set by the [trim] section"},
       {"failure-unknown-engine", Base::Scenario, "[trim]",
@@ -336,6 +351,27 @@ TEST(BadInputFiles, MissingFilesAreNamed) {
       EXPECT_NE(std::string(e.what()).find("open"), std::string::npos) << e.what();
     }
   }
+}
+
+// controls-unknown-channel's message ends with the channel meant, after the list of channels.
+TEST(BadInputFiles, AMisspeltChannelEndsWithTheChannelMeant) {
+  testing::TempDir dir("bad_channel");
+  const std::string path = dir.write(
+      "a.toml", replace_line(read_text(source_dir() + "/aircraft/aerosonde.toml"), "elevator_limits_deg",
+                             "elevator_limits_deg = [-30.0, 30.0]\nelevater_rate_limit_degps = 60.0"));
+  try {
+    load_aircraft(path);
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    const std::string msg = e.what(), tail = "; did you mean 'elevator'?";
+    ASSERT_GE(msg.size(), tail.size());
+    EXPECT_EQ(msg.substr(msg.size() - tail.size()), tail) << msg;
+  }
+}
+
+// The parameters print as their ids, so that the test list (and ctest's names) read.
+TEST(BadInputFiles, CasesPrintAsTheirIds) {
+  for (const Case& c : catalogue()) EXPECT_EQ(::testing::PrintToString(c), c.id);
 }
 
 // docs/errors.md lists exactly the cases above (rows of the form "| `id` | ...").
