@@ -18,9 +18,9 @@ Scenario load(const std::string& rel) { return load_scenario(kRoot + "/" + rel);
 
 void BM_Derivatives(benchmark::State& st, const char* scenario) {
   const Scenario s = load(scenario);
-  const State x = initial_state(s.env.earth, s.initial);
-  Workspace ws;
-  StateDerivative xdot;
+  const State x = Simulation(s).state();  // the model's layout, settled
+  Workspace ws(*s.aircraft);
+  StateDerivative xdot(s.aircraft->layout);
   for (auto _ : st) {
     derivatives(*s.aircraft, s.env, x, s.base_controls, 0.0, ws, xdot);
     benchmark::DoNotOptimize(xdot);
@@ -29,10 +29,14 @@ void BM_Derivatives(benchmark::State& st, const char* scenario) {
 }
 BENCHMARK_CAPTURE(BM_Derivatives, nesc_sphere_wgs84, "scenarios/nesc/atmos_06.toml");
 BENCHMARK_CAPTURE(BM_Derivatives, aerosonde_flat, "scenarios/aerosonde_cruise.toml");
+BENCHMARK_CAPTURE(BM_Derivatives, f16_case11, "scenarios/nesc/atmos_11.toml");
+BENCHMARK_CAPTURE(BM_Derivatives, c172_cruise, "scenarios/c172_cruise.toml");
+BENCHMARK_CAPTURE(BM_Derivatives, b737_cruise, "scenarios/b737_cruise.toml");
 
 void BM_Rk4Step(benchmark::State& st, const char* scenario) {
   Scenario s = load(scenario);
   s.integrator = IntegratorKind::RK4;
+  s.output.file.clear();
   Simulation sim(s);
   for (auto _ : st) {
     if (sim.time() > s.duration) sim.reset();
@@ -42,6 +46,9 @@ void BM_Rk4Step(benchmark::State& st, const char* scenario) {
 }
 BENCHMARK_CAPTURE(BM_Rk4Step, nesc_sphere_wgs84, "scenarios/nesc/atmos_06.toml");
 BENCHMARK_CAPTURE(BM_Rk4Step, aerosonde_flat, "scenarios/aerosonde_cruise.toml");
+BENCHMARK_CAPTURE(BM_Rk4Step, f16_case11, "scenarios/nesc/atmos_11.toml");
+BENCHMARK_CAPTURE(BM_Rk4Step, c172_cruise, "scenarios/c172_cruise.toml");
+BENCHMARK_CAPTURE(BM_Rk4Step, b737_cruise, "scenarios/b737_cruise.toml");
 
 void BM_TableLookup3D(benchmark::State& st) {
   std::vector<std::vector<double>> bp(3);

@@ -14,7 +14,7 @@ using namespace fdmkit;
 
 void BM_F16Derivatives(benchmark::State& st, const char* scenario) {
   const Scenario s = load_scenario(std::string(FDMKIT_SOURCE_DIR_BENCH) + "/" + scenario);
-  const State x = initial_state(s.env.earth, s.initial);
+  const State x = Simulation(s).state();  // the model's layout, settled
   Workspace ws;
   StateDerivative xdot;
   for (auto _ : st) {
