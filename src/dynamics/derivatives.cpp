@@ -40,9 +40,8 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   ev.R_IB = q.toRotationMatrix();
   const Mat3 R_BI = ev.R_IB.transpose();
 
-  ev.geodetic = env.earth.geodetic(r_I, t);
+  env.earth.locate(r_I, t, ev.geodetic, ev.R_IN);  // R_IE once, closed-form geodetic
   ev.height_agl = ev.geodetic.alt - env.ground_alt_msl;
-  ev.R_IN = env.earth.R_IN(ev.geodetic, t);
   const Vec3 omega_IE_I = env.earth.omega_IE_I();
   const Vec3 v_EB_I = x.v_IB_I() - omega_IE_I.cross(r_I);
   ev.v_EB_N = ev.R_IN.transpose() * v_EB_I;

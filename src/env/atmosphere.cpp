@@ -97,7 +97,7 @@ AtmosphereSample Atmosphere::at_geometric(double alt_m) const {
   s.pressure = p;
   s.density = p * kMolarMass / (kGasConstant * T_M_day);
   s.sound_speed = std::sqrt(kGamma * kGasConstant * T_M_day / kMolarMass);
-  s.viscosity = kSutherlandBeta * std::pow(T, 1.5) / (T + kSutherlandS);
+  s.viscosity = kSutherlandBeta * T * std::sqrt(T) / (T + kSutherlandS);  // T^1.5 without pow
   return s;
 }
 

@@ -34,7 +34,7 @@ Geodetic ecef_to_geodetic(const Vec3& r, const Ellipsoid& e, bool extended) {
   const LD x = r.x(), y = r.y(), z = r.z();
   const LD p = std::sqrt(x * x + y * y);
   Geodetic g{};
-  g.lon = (p > 0.0L) ? static_cast<double>(std::atan2(y, x)) : 0.0;
+  g.lon = (p > 0.0L) ? std::atan2(r.y(), r.x()) : 0.0;  // double: no extended precision needed
   // Fixed point lat = atan2(z + e2 N sin(lat), p): a contraction with factor ~e2; the height
   // formula below stays well conditioned from the equator to the poles.
   // Converge in double (fast), then polish twice in extended precision: each pass gains a
@@ -75,6 +75,44 @@ Geocentric ecef_to_geocentric(const Vec3& r) {
 Vec3 geocentric_to_ecef(const Geocentric& g) {
   return {g.radius * std::cos(g.lat) * std::cos(g.lon), g.radius * std::cos(g.lat) * std::sin(g.lon),
           g.radius * std::sin(g.lat)};
+}
+
+void ecef_to_geodetic_frame(const Vec3& r_E, const Ellipsoid& e, Geodetic& g, Mat3& R) {
+  const double a = e.a, b = e.b(), e2 = e.e2();
+  const double x = r_E.x(), y = r_E.y(), z = r_E.z();
+  const double p = std::sqrt(x * x + y * y);
+  // Longitude and its sine and cosine (any longitude on the axis: 0).
+  const double so = p > 0.0 ? y / p : 0.0, co = p > 0.0 ? x / p : 1.0;
+  g.lon = p > 0.0 ? std::atan2(y, x) : 0.0;
+  double sl = 0.0, cl = 1.0;
+  if (e2 == 0.0 || (p == 0.0 && z == 0.0)) {  // a sphere, or the centre
+    const double r = std::sqrt(p * p + z * z);
+    sl = r > 0.0 ? z / r : 0.0;
+    cl = r > 0.0 ? p / r : 1.0;
+    g.lat = std::atan2(z, p);
+  } else {
+    const double ep2 = e2 / (1.0 - e2);
+    // The reduced latitude beta, first from the point itself (tan beta = a z / (b p)), then from
+    // each new latitude (tan beta = (b / a) tan lat): the error falls by ~e^4 per pass.
+    double u = a * z, v = b * p, num = 0.0, den = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const double n = 1.0 / std::sqrt(u * u + v * v);
+      const double sb = u * n, cb = v * n;
+      num = z + ep2 * b * sb * sb * sb;
+      den = p - e2 * a * cb * cb * cb;
+      u = b * num;
+      v = a * den;
+    }
+    const double n = 1.0 / std::sqrt(num * num + den * den);
+    sl = num * n;
+    cl = den * n;
+    g.lat = std::atan2(num, den);
+  }
+  // h = p cos(lat) + z sin(lat) - a^2 / N: well conditioned from the equator to the poles.
+  g.alt = p * cl + z * sl - a * std::sqrt(1.0 - e2 * sl * sl);
+  R << -sl * co, -so, -cl * co,
+       -sl * so,  co, -cl * so,
+        cl,      0.0, -sl;
 }
 
 Mat3 R_EN(double lat, double lon) {

@@ -63,6 +63,10 @@ TEST(GroundEffect, LiftAndInducedDragOfAModelAtThoseHeights) {
   for (double hb : {0.05, 0.1, 0.2, 1.0}) {
     Scenario s;
     s.aircraft = m;
+    // Flat ground on a flat Earth: on the ellipsoid the height itself is known only to the
+    // spacing of doubles at the Earth's radius (1e-9 m), 1e-10 of h / b, above this test's 1e-12.
+    s.env.earth.shape = EarthShape::Flat;
+    s.env.earth.rotating = false;
     s.ground_alt_msl = 100.0;
     s.initial.position = {0.0, 0.0, 100.0 + hb * 10.0};
     s.initial.v_EB_N = Vec3(V * std::cos(alpha), 0.0, V * std::sin(alpha));  // level attitude

@@ -38,6 +38,44 @@ TEST(Geodesy, RoundTripTo1e9Metres) {
   }
 }
 
+TEST(Geodesy, ClosedFormAgreesWithTheExactRoundTripAndItsFrameWithREN) {
+  // Points made from known geodetic coordinates (geodetic_to_ecef, in long double): the closed
+  // form must give them back, and its NED frame must be R_EN of them, over every latitude
+  // including the poles, from 1 km below the ellipsoid to 1000 km above it.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0), alt(-1000.0, 1e6);
+  double worst_lat = 0.0, worst_alt = 0.0, worst_R = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    Geodetic g{deg(lat(rng)), deg(lon(rng)), alt(rng)};
+    if (i == 0) g.lat = deg(90.0);
+    if (i == 1) g.lat = deg(-90.0);
+    if (i == 2) g.lat = 0.0;
+    Geodetic got{};
+    Mat3 R;
+    ecef_to_geodetic_frame(geodetic_to_ecef(g), kWgs84, got, R);
+    worst_lat = std::max(worst_lat, std::abs(got.lat - g.lat));
+    worst_alt = std::max(worst_alt, std::abs(got.alt - g.alt));
+    // At the poles the longitude is arbitrary; compare the frame where it is defined.
+    if (std::abs(std::cos(g.lat)) > 1e-6) worst_R = std::max(worst_R, (R - R_EN(g.lat, g.lon)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_lat, 1e-15);
+  EXPECT_LT(worst_alt, 1e-8);
+  EXPECT_LT(worst_R, 1e-14);
+}
+
+TEST(Geodesy, LocateIsGeodeticAndRInTogether) {
+  EarthModel earth;  // WGS84, rotating
+  const Vec3 r_I = earth.position_I({deg(37.6), deg(-122.4), 3048.0}, 1234.5);
+  Geodetic g{};
+  Mat3 R_IN;
+  earth.locate(r_I, 1234.5, g, R_IN);
+  const Geodetic ref = ecef_to_geodetic(earth.R_IE(1234.5).transpose() * r_I);
+  EXPECT_NEAR(g.lat, deg(37.6), 1e-15);
+  EXPECT_NEAR(g.lon, deg(-122.4), 1e-15);
+  EXPECT_NEAR(g.alt, 3048.0, 1e-8);
+  EXPECT_LT((R_IN - earth.R_IE(1234.5) * R_EN(ref.lat, ref.lon)).cwiseAbs().maxCoeff(), 1e-14);
+}
+
 TEST(Geodesy, GeocentricLatitudeOfNescCase11) {
   // Initial_Conditions sheet: geodetic 36.019166666 deg at 10013 ft -> geocentric 35.836398440 deg.
   const Ellipsoid e{20925646.99508 * units::kFtToM, 1 / 298.257223563};

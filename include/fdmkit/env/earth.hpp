@@ -31,6 +31,9 @@ struct EarthModel {
   Geodetic geodetic(const Vec3& r_I, double t) const;
   // Local NED at the vehicle relative to I.
   Mat3 R_IN(const Geodetic& g, double t) const;
+  // Both at once, with the Earth's rotation R_IE(t) formed once and the ellipsoid's geodetic
+  // coordinates and NED frame in closed form (the step's fast path).
+  void locate(const Vec3& r_I, double t, Geodetic& g, Mat3& R_IN) const;
 
   // Gravitational acceleration (attraction only, no centripetal term) at r_I, I axes.
   Vec3 gravitation_I(const Vec3& r_I, double t, const Geodetic& g) const;

@@ -36,6 +36,13 @@ Vec3 geocentric_to_ecef(const Geocentric& g);
 // Orientation of the local north-east-down frame N in ECEF E at a geodetic latitude/longitude.
 Mat3 R_EN(double lat, double lon);
 
+// Geodetic coordinates and the local NED frame of an ECEF point at once, in closed form (the step's
+// fast path): Bowring's method iterated twice on the reduced latitude, with every sine and cosine
+// formed algebraically, so one atan2 each for latitude and longitude is all the trigonometry. Agrees
+// with ecef_to_geodetic(extended) to 1e-15 rad and 1e-8 m from 1 km below the ellipsoid to 1000 km
+// above it (tests/unit/geodesy_test.cpp).
+void ecef_to_geodetic_frame(const Vec3& r_E, const Ellipsoid& e, Geodetic& g, Mat3& R_EN_out);
+
 // Radii of curvature: meridian (M) and prime vertical (N).
 double meridian_radius(double lat, const Ellipsoid& e = kWgs84);
 double prime_vertical_radius(double lat, const Ellipsoid& e = kWgs84);
