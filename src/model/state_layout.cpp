@@ -76,12 +76,11 @@ void assign_state_layout(AircraftModel& model) {
   if (model.daveml && model.daveml->control) {
     const DaveBlock& law = *model.daveml->control;
     if (model.daveml->sampled_law) {
-      int k = 0;
-      std::vector<std::string> names;
+      std::vector<std::string> names;  // one per Control output, named after its channel
       for (const auto& o : law.outputs)
         if (o.target == DaveTarget::Control) names.push_back("law_" + std::string(kControlNames[static_cast<std::size_t>(o.control)]));
-      k = static_cast<int>(names.size());
-      l.daveml_law = append(l.discrete, l.discrete_names, k, [&](int j) { return names[static_cast<std::size_t>(j)]; });
+      l.daveml_law = append(l.discrete, l.discrete_names, static_cast<int>(names.size()),
+                            [&](int j) { return names[static_cast<std::size_t>(j)]; });
     } else if (!law.schedules.empty()) {
       l.daveml_commands = append(l.discrete, l.discrete_names, static_cast<int>(law.schedules.size()),
                                  [](int j) { return "law_command_" + std::to_string(j); });

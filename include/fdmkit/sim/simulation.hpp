@@ -50,7 +50,7 @@ class Simulation {
   // turbulence stay.
   void set_steady_wind(const Vec3& wind_N);
 
-  // Latches a failure in engine `engine`'s sub-state now (the UDP control's fail_engine); false
+  // Latches a failure in engine `engine`'s discrete state now (the UDP control's fail_engine); false
   // when there is no such engine. A milder failure does not replace a more severe one.
   bool fail_engine(int engine, EngineFailure kind);
 
