@@ -30,8 +30,7 @@ demo: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
-	@if [ -d python/tests ] && [ -f $(BUILD_DIR)/python/fdmkit/__init__.py ]; then \
-	  PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) -m pytest -q python/tests; fi
+	FDMKIT_REQUIRE_NATIVE=1 PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) -m pytest -q python/tests
 
 bench: build
 	$(BUILD_DIR)/fdmkit_bench --benchmark_counters_tabular=true

@@ -11,17 +11,25 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
+# `make test` sets FDMKIT_REQUIRE_NATIVE=1: there a missing native module is a failure, not a skip
+# (a build that lost its module must not pass by skipping every native test).
+REQUIRE_NATIVE = os.environ.get("FDMKIT_REQUIRE_NATIVE") == "1"
+
+
 def _native():
     try:
         import fdmkit
         return fdmkit.native()
-    except ImportError:
+    except ImportError as e:
+        if REQUIRE_NATIVE:
+            pytest.fail(f"FDMKIT_REQUIRE_NATIVE=1 but the native module _fdmkit cannot be imported: {e}")
         return None
 
 
 @pytest.fixture(scope="session")
 def fm():
-    """The fdmkit package with its native module (tests needing it are skipped without it)."""
+    """The fdmkit package with its native module (tests needing it are skipped without it, unless
+    FDMKIT_REQUIRE_NATIVE=1, as `make test` runs them)."""
     if _native() is None:
         pytest.skip("the native module _fdmkit is not built (make build; PYTHONPATH=build/python)")
     import fdmkit
