@@ -98,6 +98,15 @@ void run_command(const RunArgs& a) {
     j["final_alt_msl_m"] = r.final_position.alt;
     j["final_tas_mps"] = r.final_tas_mps;
     j["clamped_table_lookups"] = r.clamped_lookups;
+    nlohmann::json sat = nlohmann::json::object();
+    for (int c = 0; c < kControlCount; ++c)
+      if (r.saturated_s[std::size_t(c)] > 0.0) sat[std::string(kControlNames[std::size_t(c)])] = r.saturated_s[std::size_t(c)];
+    j["saturated_s"] = sat;
+    if (r.status == StepStatus::NonFiniteState) {
+      j["last_finite_time_s"] = r.last_finite_time_s;
+      j["divergence"] = r.divergence;
+      if (r.suggested_dt_s > 0.0) j["suggested_dt_s"] = r.suggested_dt_s;
+    }
     j["wall_time_s"] = r.wall_time_s;
     if (s.trim) j["trim"] = trim_to_json(*s.trim);
     print_json(j);
@@ -110,14 +119,28 @@ void run_command(const RunArgs& a) {
                                "elevator {:.4f} deg\n", trim_kind_name(s.trim->request.kind),
                                units::to_deg(s.trim->alpha_rad), units::to_deg(s.trim->theta_rad),
                                s.trim->throttle_frac, units::to_deg(s.trim->elevator_rad));
-    std::cout << fmt::format("  final: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s\n",
-                             r.final_position.lat * units::kRadToDeg, r.final_position.lon * units::kRadToDeg,
-                             r.final_position.alt, r.final_tas_mps);
+    if (r.status == StepStatus::NonFiniteState)
+      std::cout << fmt::format("  last finite state at t = {:.3f} s: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s\n",
+                               r.last_finite_time_s, r.final_position.lat * units::kRadToDeg,
+                               r.final_position.lon * units::kRadToDeg, r.final_position.alt, r.final_tas_mps);
+    else
+      std::cout << fmt::format("  final: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s\n",
+                               r.final_position.lat * units::kRadToDeg, r.final_position.lon * units::kRadToDeg,
+                               r.final_position.alt, r.final_tas_mps);
+    for (int c = 0; c < kControlCount; ++c) {
+      const auto k = std::size_t(c);
+      if (r.saturated_s[k] <= 0.0) continue;
+      const bool angle = kControlNames[k].ends_with("_rad");
+      const double f = angle ? units::kRadToDeg : 1.0;
+      std::cout << fmt::format("  saturated: {} for {:.3f} s (held at its limits [{:.4g}, {:.4g}] {})\n", kControlNames[k],
+                               r.saturated_s[k], s.aircraft->limits.lo[k] * f, s.aircraft->limits.hi[k] * f,
+                               angle ? "deg" : "");
+    }
     if (r.clamped_lookups > 0)
       std::cout << fmt::format("  warning: {} table look-ups were outside the tables and clamped\n", r.clamped_lookups);
     std::cout << fmt::format("  wrote {} rows to {} (and {}) in {:.3f} s\n", r.rows, r.csv_path, r.sidecar_path, r.wall_time_s);
   }
-  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state");
+  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state: " + r.divergence);
 }
 
 const RegisterCommand reg{"run", [](CLI::App& app) {

@@ -66,7 +66,7 @@ py::dict run_scenario_py(py::handle source, const std::string& out, double durat
     py::gil_scoped_release nogil;
     r = run_scenario(s);
   }
-  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state");
+  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state: " + r.divergence);
   py::dict d;
   d["scenario"] = label;
   d["aircraft"] = s.aircraft->name;
@@ -81,6 +81,10 @@ py::dict run_scenario_py(py::handle source, const std::string& out, double durat
   d["final_alt_msl_m"] = r.final_position.alt;
   d["final_tas_mps"] = r.final_tas_mps;
   d["clamped_table_lookups"] = r.clamped_lookups;
+  py::dict sat;
+  for (int c = 0; c < kControlCount; ++c)
+    if (r.saturated_s[std::size_t(c)] > 0.0) sat[py::str(std::string(kControlNames[std::size_t(c)]))] = r.saturated_s[std::size_t(c)];
+  d["saturated_s"] = sat;
   d["wall_time_s"] = r.wall_time_s;
   // The trimmed start in the form `fdmkit run --json` gives it (one JSON writer for both).
   if (s.trim) d["trim"] = py::module_::import("json").attr("loads")(trim_to_json(*s.trim).dump());

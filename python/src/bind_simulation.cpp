@@ -239,6 +239,15 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("time_s", [](const PySimulation& s) { return s.sim.time(); })
       .def_property_readonly("steps", [](const PySimulation& s) { return s.sim.steps(); })
       .def_property_readonly("dt_s", [](const PySimulation& s) { return s.sim.dt(); })
+      .def_property_readonly("saturated_s", [](const PySimulation& s) {
+             py::dict d;
+             for (int c = 0; c < kControlCount; ++c)
+               if (s.sim.saturated_steps()[std::size_t(c)] > 0)
+                 d[py::str(std::string(kControlNames[std::size_t(c)]))] = s.sim.saturated_time_s(static_cast<Control>(c));
+             return d;
+           }, "{control name: seconds} the channels were held at a limit (their demand, command plus trim input,\n"
+              "outside the aircraft's [controls] limits), counted per step since the start or reset(); only channels\n"
+              "that were.")
       .def_property_readonly("status", [](const PySimulation& s) { return s.status; }, "StepStatus of the last step.")
       .def_property_readonly("scenario", [](const PySimulation& s) { return std::make_shared<Scenario>(*s.scenario); },
                              "A copy of the scenario this simulation was made from.")

@@ -183,3 +183,17 @@ def test_run_refuses_a_negative_time_as_the_command_does(fm):
         with pytest.raises(ValueError, match="until_s"):
             sim.run(bad)
     assert sim.time_s == 0.0
+
+
+def test_set_control_past_the_limits_holds_the_surface_at_its_stop(fm):
+    # aircraft/aerosonde.toml: elevator_limits_deg = [-30.0, 30.0]. 200 deg from Python keeps the
+    # elevator at +30 deg (the scenario's 2 deg doublet on top changes nothing) and counts every step.
+    limit = np.radians(30.0)
+    sim = fm.Simulation(CRUISE)
+    sim.set_control("elevator_rad", np.radians(200.0))
+    rec = sim.record(["elevator_pos_rad"], rate_hz=0, until_s=2.0)
+    pos = rec["elevator_pos_rad"]
+    assert np.all(np.abs(pos) <= limit + 1e-12), np.degrees(pos.max())
+    np.testing.assert_allclose(pos[1:], limit, rtol=0, atol=1e-12)
+    assert abs(sim.saturated_s["elevator_rad"] - 2.0) <= sim.dt_s + 1e-12
+    assert "aileron_rad" not in sim.saturated_s

@@ -123,7 +123,12 @@ detail::LmResult run(const TrimProblem& P, const TrimProblem::VarArray& start, b
 // Why the bounded solve failed, from a solve without control limits.
 void diagnose(const TrimProblem& P, const TrimProblem::VarArray& start, double alpha_max, const TrimOptions& opt,
               TrimResult& res) {
-  const detail::LmResult relaxed = run(P, start, true, alpha_max, opt);
+  // The same problem on a copy of the model whose surfaces follow their commands past the limits
+  // (in the flight model they stop at them): how far past a limit would the trim need a control?
+  AircraftModel unlimited = P.model;
+  unlimited.enforce_control_limits = false;
+  const TrimProblem R(unlimited, P.earth_env, P.req);
+  const detail::LmResult relaxed = run(R, start, true, alpha_max, opt);
   Eigen::VectorXd lo, hi;
   P.bounds(false, alpha_max, lo, hi);
   if (relaxed.converged) {
@@ -137,8 +142,8 @@ void diagnose(const TrimProblem& P, const TrimProblem::VarArray& start, double a
       const bool above = need > hi[i] + 1e-9, below = need < lo[i] - 1e-9;
       if (!above && !below) continue;
       if (var == TrimVar::Throttle) {
-        const double t_need = thrust_at(P, v, need);
-        const double t_lim = thrust_at(P, v, above ? hi[i] : lo[i]);
+        const double t_need = thrust_at(R, v, need);
+        const double t_lim = thrust_at(R, v, above ? hi[i] : lo[i]);
         why.insert(why.begin(), thrust_message(above, t_need, need, t_lim, above ? hi[i] : lo[i]));
         kind = above ? TrimFailure::ThrustInsufficient : TrimFailure::ThrustExcessive;
       } else {

@@ -1,6 +1,6 @@
 // Control-surface actuators: each channel with a time constant or a rate limit has its position in
 // the state (layout.actuator[channel]) and follows its target (the command plus its trim input, the sum
-// clamped to the limits) by a rate-limited first-order lag. Channels without dynamics are at
+// clamped to the limits: surfaces never pass their stops) by a rate-limited first-order lag. Channels without dynamics are at
 // their target at once.
 #include "fdmkit/dynamics/actuators.hpp"
 
@@ -23,11 +23,21 @@ double clamped(const AircraftModel& model, int c, double v) {
 
 }  // namespace
 
-// Commands are checked where they enter (scenario load, trim bounds, control law, UDP) and pass
-// as given: the trim solver's diagnosis relaxes the limits to find how far past them a trim
-// would need a surface. The trim input, clamped to its own limits, cannot push the sum past the
-// surface's limits (nor further out than the command already is).
+double actuator_demand(const AircraftModel& model, const Controls& commands, int c) {
+  const int tc = trim_channel(c);
+  return tc < 0 ? commands.u[c] : commands.u[c] + clamped(model, tc, commands.u[tc]);
+}
+
+bool actuator_saturated(const AircraftModel& model, const Controls& commands, int c) {
+  const double v = actuator_demand(model, commands, c);
+  return v < model.limits.lo[c] || v > model.limits.hi[c];
+}
+
+// Surfaces stay inside their limits whatever is commanded (scenario, UDP, Python, batch, control
+// law). In the trim diagnosis's model copy (enforce_control_limits off) the command passes as
+// given, and the trim input cannot push the sum past the limits further than the command is.
 double actuator_target(const AircraftModel& model, const Controls& commands, int c) {
+  if (model.enforce_control_limits) return clamped(model, c, actuator_demand(model, commands, c));
   const double cmd = commands.u[c];
   const int tc = trim_channel(c);
   if (tc < 0) return cmd;
@@ -45,7 +55,14 @@ Controls surface_positions(const AircraftModel& model, const State& x, const Con
   Controls s;
   for (int c = 0; c < kControlCount; ++c) {
     const int o = model.layout.actuator[c];
-    s.u[c] = o >= 0 ? x.x[static_cast<std::size_t>(o)] : actuator_target(model, commands, c);
+    if (o < 0) {
+      s.u[c] = actuator_target(model, commands, c);
+    } else {
+      // The lag approaches a clamped target monotonically; the stops also hold a state set from
+      // outside (set_state) or an integrator's overshoot.
+      const double p = x.x[static_cast<std::size_t>(o)];
+      s.u[c] = model.enforce_control_limits ? clamped(model, c, p) : p;
+    }
   }
   return s;
 }

@@ -12,6 +12,8 @@
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/sim/csv_recorder.hpp"
+#include "fdmkit/sim/divergence.hpp"
+#include "fdmkit/math/units.hpp"
 
 namespace fdmkit {
 
@@ -42,6 +44,20 @@ void write_sidecar(const Scenario& s, const RunSummary& r, const std::string& pa
   j["steps"] = r.steps;
   j["rows"] = r.rows;
   j["clamped_table_lookups"] = r.clamped_lookups;
+  // Seconds each channel was held at a limit, for the channels that were (empty: none was).
+  nlohmann::json sat = nlohmann::json::object();
+  for (int c = 0; c < kControlCount; ++c)
+    if (r.saturated_s[static_cast<std::size_t>(c)] > 0.0) sat[std::string(kControlNames[static_cast<std::size_t>(c)])] = r.saturated_s[static_cast<std::size_t>(c)];
+  j["saturated_s"] = sat;
+  if (r.status == StepStatus::NonFiniteState) {
+    j["last_finite"] = {{"time_s", r.last_finite_time_s},
+                        {"lat_deg", units::to_deg(r.final_position.lat)},
+                        {"lon_deg", units::to_deg(r.final_position.lon)},
+                        {"alt_msl_m", r.final_position.alt},
+                        {"tas_mps", r.final_tas_mps}};
+    j["divergence"] = r.divergence;
+    if (r.suggested_dt_s > 0.0) j["suggested_dt_s"] = r.suggested_dt_s;
+  }
   if (s.sensors) j["sensors_seed"] = s.sensors->seed;
   if (s.trim) j["trim"] = trim_to_json(*s.trim);  // the trimmed start, to reproduce the run
   std::ofstream out(path);
@@ -68,10 +84,21 @@ RunSummary run_scenario(const Scenario& s) {
   r.end_time_s = sim.time();
   r.steps = static_cast<long>(sim.steps());
   r.clamped_lookups = sim.workspace().clamped_lookups;
+  for (int c = 0; c < kControlCount; ++c)
+    r.saturated_s[static_cast<std::size_t>(c)] = sim.saturated_time_s(static_cast<Control>(c));
   if (r.status != StepStatus::NonFiniteState) {
     const Evaluation evf = sim.evaluate_now();
     r.final_position = evf.geodetic;
     r.final_tas_mps = evf.air.tas;
+    r.last_finite_time_s = r.end_time_s;
+  } else {
+    // The final values are those of the last finite state, and the report says why it diverged.
+    const DivergenceReport d = diagnose_divergence(sim);
+    r.final_position = d.last_position;
+    r.final_tas_mps = d.last_tas_mps;
+    r.last_finite_time_s = d.last_finite_time_s;
+    r.divergence = d.message;
+    r.suggested_dt_s = d.suggested_dt_s;
   }
   if (recorder) {
     r.rows = recorder->rows();

@@ -1,5 +1,6 @@
 #include "fdmkit/sim/simulation.hpp"
 
+#include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/daveml_eval.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/dynamics/substates.hpp"
@@ -84,6 +85,34 @@ Simulation::Simulation(const Scenario& s)
     R_NE0_ = R_EN(g.lat, g.lon).transpose();
   }
   check_failures();
+  count_saturation_.fill(true);
+  if (model_->daveml && model_->daveml->control)
+    for (const DaveOutputBinding& o : model_->daveml->control->outputs)
+      if (o.target == DaveTarget::Control) count_saturation_[static_cast<std::size_t>(o.control)] = false;
+  checkpoints_.assign(2 * kCheckpointLevels, Checkpoint{-1, state_});
+  take_checkpoints();
+}
+
+void Simulation::take_checkpoints() {
+  // Level k at every multiple of 2^k: the previous one moves down (a swap: nothing allocated).
+  for (int k = 0; k < kCheckpointLevels; ++k) {
+    if (steps_ % (std::int64_t{1} << k) != 0) break;
+    Checkpoint& cur = checkpoints_[static_cast<std::size_t>(2 * k)];
+    Checkpoint& prev = checkpoints_[static_cast<std::size_t>(2 * k + 1)];
+    std::swap(cur, prev);
+    cur.steps = steps_;
+    cur.state = state_;
+  }
+}
+
+std::vector<std::pair<std::int64_t, const State*>> Simulation::checkpoints() const {
+  std::vector<std::pair<std::int64_t, const State*>> out;
+  for (const Checkpoint& c : checkpoints_)
+    if (c.steps >= 0 && c.steps <= steps_) out.emplace_back(c.steps, &c.state);
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  out.erase(std::unique(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+            out.end());
+  return out;
 }
 
 bool Simulation::fail_engine(int engine, EngineFailure kind) {
@@ -142,7 +171,10 @@ void Simulation::set_state(const State& x) {
                          std::to_string(model_->layout.discrete) + " discrete values (this aircraft's layout), got " +
                          std::to_string(x.x.size()) + " and " + std::to_string(x.d.size()));
   state_ = x;
+  finite_ok_ = true;
   integrator_.reset();
+  for (Checkpoint& c : checkpoints_) c.steps = -1;  // earlier states are not this run's any more
+  take_checkpoints();
 }
 
 SimulationSnapshot Simulation::save() const {
@@ -160,6 +192,8 @@ void Simulation::restore(const SimulationSnapshot& snap) {
                          std::to_string(SimulationSnapshot::kVersion));
   set_state(snap.state);
   steps_ = snap.steps;
+  for (Checkpoint& c : checkpoints_) c.steps = -1;
+  take_checkpoints();
   if (turbulence_ && snap.turbulence) turbulence_state_ = *snap.turbulence;
   integrator_.reset();
 }
@@ -170,6 +204,10 @@ void Simulation::reset() {
   integrator_.reset();
   ws_.clamped_lookups = 0;
   ws_.evaluations = 0;
+  finite_ok_ = true;
+  saturated_steps_.fill(0);
+  for (Checkpoint& c : checkpoints_) c.steps = -1;
+  take_checkpoints();
   if (turbulence_) turbulence_state_ = turbulence_->initial_state(turbulence_stream_);
   check_failures();
 }
@@ -181,12 +219,20 @@ StepStatus Simulation::step() {
   auto f = [&](const State& x, double tt, State& xdot) {
     derivatives(model, env_, x, inputs_.at(tt, base_controls_), tt, ws_, xdot);
   };
-  if (!model.tanks.empty()) before_ = state_;
+  // Saturation, from the commands at the step's start (counted between steps, not per stage).
+  const Controls u0 = inputs_.at(t, base_controls_);
+  for (int c = 0; c < kControlCount; ++c)
+    if (count_saturation_[static_cast<std::size_t>(c)] && actuator_saturated(model, u0, c)) ++saturated_steps_[static_cast<std::size_t>(c)];
+  before_ = state_;  // a copy into the same size: nothing allocated
   integrator_.step(f, state_, t, dt_);
   state_.normalize_attitude();
   if (!model.tanks.empty()) clamp_fuel(model, before_, state_);
   ++steps_;
-  if (!state_.all_finite()) return StepStatus::NonFiniteState;
+  if (!state_.all_finite()) {
+    finite_ok_ = false;
+    return StepStatus::NonFiniteState;
+  }
+  take_checkpoints();
   // A DAVE-ML control law runs once per step (at the step's start time, so the state logged at
   // that time carries the commands it flies the next step with), held over the step in the state.
   if (model.daveml) daveml_sample_control_law(model, env_, inputs_.at(time(), base_controls_), time(), scratch_, state_);

@@ -211,14 +211,21 @@ TEST(Actuators, AChannelWithoutDynamicsIsItsCommandAtOnce) {
   u[Control::Throttle] = 0.7;
   Controls p = surface_positions(*m, x, u);
   EXPECT_EQ(p[Control::Elevator], 20.0 * kDegToRad);
-  // A command past the limits passes as given (the trim diagnosis relaxes the limits: docs), and
-  // trim does not push it further out.
+  // A command past the limits stops at the limit (30 deg), with or without the trim input.
   u[Control::Elevator] = 40.0 * kDegToRad;
   u[Control::ElevatorTrim] = 3.0 * kDegToRad;
   p = surface_positions(*m, x, u);
-  EXPECT_NEAR(p[Control::Elevator], 40.0 * kDegToRad, 1e-15);
+  EXPECT_NEAR(p[Control::Elevator], 30.0 * kDegToRad, 1e-15);
   u[Control::ElevatorTrim] = -3.0 * kDegToRad;
-  EXPECT_NEAR(surface_positions(*m, x, u)[Control::Elevator], 37.0 * kDegToRad, 1e-15);
+  EXPECT_NEAR(surface_positions(*m, x, u)[Control::Elevator], 30.0 * kDegToRad, 1e-15);
+  // Only the trim diagnosis's model copy lets it through (to say how far past the limit a trim
+  // would need it), and there the trim input does not push it further out.
+  AircraftModel unlimited = *m;
+  unlimited.enforce_control_limits = false;
+  u[Control::ElevatorTrim] = 3.0 * kDegToRad;
+  EXPECT_NEAR(surface_positions(unlimited, x, u)[Control::Elevator], 40.0 * kDegToRad, 1e-15);
+  u[Control::ElevatorTrim] = -3.0 * kDegToRad;
+  EXPECT_NEAR(surface_positions(unlimited, x, u)[Control::Elevator], 37.0 * kDegToRad, 1e-15);
   EXPECT_EQ(p[Control::Throttle], 0.7);
   StateDerivative xdot(m->layout);
   std::fill(xdot.x.begin(), xdot.x.end(), 1.0);

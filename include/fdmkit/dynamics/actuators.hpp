@@ -1,6 +1,6 @@
 #pragma once
 // Control-surface actuators (their states: model.layout.actuator, docs/aircraft-format.md [controls]). A
-// channel without actuator dynamics passes its command through. Trim inputs (elevator_trim_rad,
+// channel without actuator dynamics is at its (clamped) target at once. Trim inputs (elevator_trim_rad,
 // aileron_trim_rad, rudder_trim_rad), each clamped to its own limits, are added to their
 // surface's command and the sum is clamped to the surface's limits.
 #include "fdmkit/dynamics/derivatives.hpp"
@@ -24,8 +24,14 @@ void settle_actuators(const AircraftModel& model, const Controls& commands, Stat
 void actuator_rates(const AircraftModel& model, const State& x, const Controls& commands,
                     StateDerivative& xdot);
 
-// The actuator's input: the command, plus its trim input with the sum clamped to the limits.
+// What the commands ask of a channel before its limits: the command, plus its trim input (clamped
+// to the trim input's own limits) for elevator, aileron and rudder.
+double actuator_demand(const AircraftModel& model, const Controls& commands, int channel);
+// The actuator's input: the demand clamped to the channel's limits (unclamped only in a model
+// copy with enforce_control_limits off: the trim diagnosis).
 double actuator_target(const AircraftModel& model, const Controls& commands, int channel);
+// True when the demand of the channel is outside its limits (the surface is held at a stop).
+bool actuator_saturated(const AircraftModel& model, const Controls& commands, int channel);
 // d position / dt of one actuator.
 double actuator_rate(const ActuatorSpec& actuator, double position, double target);
 

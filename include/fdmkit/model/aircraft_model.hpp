@@ -105,6 +105,10 @@ struct AircraftModel {
   std::vector<Engine> engines;
   std::vector<GearContact> gear;
   ControlLimits limits;
+  // The surfaces, levers and gear stay inside `limits` whatever is commanded. Only the trim
+  // solver's failure diagnosis turns this off, in its own copy of the model, to find how far past
+  // its limits a trim would need a surface (src/analysis/trim_solve.cpp).
+  bool enforce_control_limits = true;
   std::array<ActuatorSpec, 16> actuators{};  // per control channel (layout.actuator[channel])
   // Optional DAVE-ML blocks (control law, aero, propulsion); null for native models.
   std::shared_ptr<const DaveMLModel> daveml;

@@ -1,6 +1,7 @@
 #pragma once
 // Running a scenario end to end: simulate, record the channels to CSV at the output rate, write
 // the JSON sidecar that makes the run reproducible.
+#include <array>
 #include <string>
 
 #include "fdmkit/sim/scenario.hpp"
@@ -18,6 +19,13 @@ struct RunSummary {
   Geodetic final_position{};
   double final_tas_mps = 0.0;
   std::uint64_t clamped_lookups = 0;
+  // Seconds each control channel was held at a limit (Simulation::saturated_steps x dt), per channel.
+  std::array<double, kControlCount> saturated_s{};
+  // A run that became non-finite: the last finite state and why (run_scenario; empty otherwise).
+  double last_finite_time_s = 0.0;
+  // final_position and final_tas_mps are then those of the last finite state.
+  std::string divergence;  // a sentence or two: what went non-finite, the fastest mode and the step
+  double suggested_dt_s = 0.0;  // > 0 when the step was above the integrator's stability limit
   double wall_time_s = 0.0;
 };
 

@@ -3,7 +3,10 @@
 // Time is kept exact as an integer step count.
 #include <cstdint>
 
+#include <array>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "fdmkit/dynamics/derivatives.hpp"
 #include "fdmkit/env/turbulence.hpp"
@@ -44,6 +47,7 @@ class Simulation {
   // another size is refused (ModelError): its values would land in the wrong places.
   void set_state(const State& x);
   Controls controls() const { return inputs_.at(time(), base_controls_); }
+  Controls controls_at(double t) const { return inputs_.at(t, base_controls_); }
   void set_base_controls(const Controls& u) { base_controls_ = u; }
   const Controls& base_controls() const { return base_controls_; }
   // Replaces the steady part of the wind (e.g. a command from outside); shear, gusts and
@@ -62,6 +66,22 @@ class Simulation {
   const Environment& environment() const { return env_; }
   const Integrator& integrator() const { return integrator_; }
 
+  // Control saturation: per channel, the steps (counted at each step's start) whose demand (the
+  // command, plus the trim input for a surface) was outside the channel's limits, so the surface
+  // was held at a stop. Channels a DAVE-ML control law drives are clamped by the law and not
+  // counted. Zero after reset().
+  const std::array<std::int64_t, kControlCount>& saturated_steps() const { return saturated_steps_; }
+  double saturated_time_s(Control c) const { return static_cast<double>(saturated_steps_[int(c)]) * dt_; }
+
+  // The last state before the state became non-finite (the state before the current step when
+  // the last step returned NonFiniteState) and its time; equal to state() and time() otherwise.
+  const State& last_finite_state() const { return finite_ok_ ? state_ : before_; }
+  double last_finite_time() const { return finite_ok_ ? time() : static_cast<double>(steps_ - 1) * dt_; }
+  // Earlier states for diagnosing a divergence: (step count, state) at about 1, 2, 4, 8 ... steps
+  // before the current one (two per power of two), earliest first; the states at steps whose
+  // count is a multiple of 2^k for the last two such multiples, k = 0 .. 23.
+  std::vector<std::pair<std::int64_t, const State*>> checkpoints() const;
+
   // Everything worth logging at the current time.
   Evaluation evaluate_now() const;
   // The same, evaluated into this simulation's scratch (no allocation): valid until the next call.
@@ -77,7 +97,16 @@ class Simulation {
   Integrator integrator_;
   Workspace ws_;
   mutable Workspace scratch_;  // evaluations between steps (outputs, turbulence, triggers)
-  State before_;               // the state before the current step (fuel clamp)
+  State before_;               // the state before the current step (fuel clamp, last finite state)
+  bool finite_ok_ = true;      // false after a step that made the state non-finite
+  std::array<std::int64_t, kControlCount> saturated_steps_{};
+  std::array<bool, kControlCount> count_saturation_{};  // channels not driven by a DAVE-ML law
+  // Divergence checkpoints: level k keeps the states at the last two step counts that are
+  // multiples of 2^k (cur, prev), sized at construction.
+  static constexpr int kCheckpointLevels = 24;  // beyond 2^23 steps the top level keeps multiples of 2^23
+  struct Checkpoint { std::int64_t steps = -1; State state; };
+  std::vector<Checkpoint> checkpoints_;  // 2 per level: [2k] current, [2k + 1] previous
+  void take_checkpoints();
   double dt_;
   double stop_alt_;
   double ground_alt_;
