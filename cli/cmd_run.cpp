@@ -120,7 +120,7 @@ void run_command(const RunArgs& a) {
                                units::to_deg(s.trim->alpha_rad), units::to_deg(s.trim->theta_rad),
                                s.trim->throttle_frac, units::to_deg(s.trim->elevator_rad));
     if (r.status == StepStatus::NonFiniteState)
-      std::cout << fmt::format("  last finite state at t = {:.3f} s: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s\n",
+      std::cout << fmt::format("  last finite state at t = {:.6g} s: lat {:.6g} deg, lon {:.6g} deg, alt {:.6g} m, TAS {:.6g} m/s\n",
                                r.last_finite_time_s, r.final_position.lat * units::kRadToDeg,
                                r.final_position.lon * units::kRadToDeg, r.final_position.alt, r.final_tas_mps);
     else

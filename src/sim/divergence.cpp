@@ -79,6 +79,10 @@ std::string non_finite_states(const StateLayout& l, const State& x) {
 
 // Three significant digits, in plain notation where it reads well.
 std::string num(double v) { return fmt::format("{:.3g}", v); }
+// `decimals` after the point, or in exponent notation once the value has diverged far.
+std::string fixed(double v, int decimals) {
+  return std::abs(v) < 1e9 ? fmt::format("{:.{}f}", v, decimals) : fmt::format("{:.3e}", v);
+}
 
 }  // namespace
 
@@ -125,9 +129,9 @@ DivergenceReport diagnose_divergence(const Simulation& sim) {
   s = fmt::format("the state became non-finite in the step from t = {:.6g} s to {:.6g} s", r.last_finite_time_s,
                   r.last_finite_time_s + dt);
   if (!r.non_finite.empty()) s += ": " + r.non_finite;
-  s += fmt::format(". Last finite state at t = {:.6g} s: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s.",
-                   r.last_finite_time_s, units::to_deg(r.last_position.lat), units::to_deg(r.last_position.lon),
-                   r.last_position.alt, r.last_tas_mps);
+  s += fmt::format(". Last finite state at t = {:.6g} s: lat {} deg, lon {} deg, alt {} m, TAS {} m/s.",
+                   r.last_finite_time_s, fixed(units::to_deg(r.last_position.lat), 6),
+                   fixed(units::to_deg(r.last_position.lon), 6), fixed(r.last_position.alt, 2), fixed(r.last_tas_mps, 2));
   const std::string mode_name =
       r.mode.dominant_state >= 0 && r.mode.dominant_state < static_cast<int>(model.layout.continuous_names.size())
           ? model.layout.continuous_names[static_cast<std::size_t>(r.mode.dominant_state)]

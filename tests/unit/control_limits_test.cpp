@@ -39,7 +39,9 @@ std::string cruise_with_doublet(const testing::TempDir& dir, double amplitude_de
   return dir.write("cruise.toml", text);
 }
 
-void expect_limits_held(const std::string& csv) {
+// Inside the limits to 1e-12; at both stops to `reach` (an actuator's lag approaches its stop
+// exponentially, a channel without one is there at once).
+void expect_limits_held(const std::string& csv, double reach = 1e-12) {
   const testing::CsvTable t = testing::read_csv(csv);
   const std::vector<double> pos = t.values("elevator_pos_rad");
   ASSERT_FALSE(pos.empty());
@@ -47,8 +49,8 @@ void expect_limits_held(const std::string& csv) {
   EXPECT_GE(*lo, -kLimit - 1e-12) << units::to_deg(*lo) << " deg";
   EXPECT_LE(*hi, kLimit + 1e-12) << units::to_deg(*hi) << " deg";
   // It does reach both stops: the doublet drives it there.
-  EXPECT_NEAR(*lo, -kLimit, 1e-12);
-  EXPECT_NEAR(*hi, kLimit, 1e-12);
+  EXPECT_NEAR(*lo, -kLimit, reach);
+  EXPECT_NEAR(*hi, kLimit, reach);
 }
 
 TEST(ControlLimits, A200DegDoubletKeepsTheElevatorInsideItsLimitsAndIsReportedSaturated) {
@@ -76,7 +78,7 @@ TEST(ControlLimits, AnActuatedElevatorStopsAtItsLimitsToo) {
   ASSERT_GE(s.aircraft->layout.actuator[int(Control::Elevator)], 0);
   const RunSummary r = run_scenario(s);
   EXPECT_EQ(r.status, StepStatus::Ok);
-  expect_limits_held(r.csv_path);
+  expect_limits_held(r.csv_path, 2e-4);  // 0.5 s at the stop closes all but ~1e-4 rad of the lag
   EXPECT_NEAR(r.saturated_s[int(Control::Elevator)], 1.0, s.dt + 1e-12);
 }
 
