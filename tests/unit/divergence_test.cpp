@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <iostream>
 #include <string>
 
 #include <fmt/format.h>
@@ -77,7 +76,6 @@ TEST(Divergence, TheReportNamesTheLastFiniteTimeAndAStepInsideTheStabilityLimit)
   EXPECT_TRUE(std::isfinite(r.final_position.alt));
   EXPECT_NE(r.final_position.alt, 0.0);
   EXPECT_GT(r.final_tas_mps, 0.0);
-  std::cerr << r.divergence << "\n";
   // The fastest mode and the step it allows: 2.785 / |lambda| with lambda from the closed form.
   const double lambda = pitch_damping_lambda();
   const double limit = 2.785 / std::abs(lambda);
