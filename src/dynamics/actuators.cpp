@@ -81,10 +81,8 @@ void settle_actuators(const AircraftModel& model, const Controls& commands, Stat
 
 void actuator_rates(const AircraftModel& model, const State& x, const Controls& commands,
                     StateDerivative& xdot) {
-  for (int c = 0; c < kControlCount; ++c) {
-    const int o = model.layout.actuator[c];
-    if (o < 0) continue;
-    const auto k = static_cast<std::size_t>(o);
+  for (int c : model.layout.actuated) {
+    const auto k = static_cast<std::size_t>(model.layout.actuator[c]);
     xdot.x[k] = actuator_rate(model.actuators[c], x.x[k], actuator_target(model, commands, c));
   }
 }

@@ -23,6 +23,9 @@ void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, d
   const auto& ref = model.reference;
   const auto& aero = model.aero;
   const double V = air.tas;
+  // cos and sin of alpha = atan2(w, u) from the airspeed itself (no trigonometry); at rest alpha = 0.
+  const double uw = std::sqrt(air.v_AB_B.x() * air.v_AB_B.x() + air.v_AB_B.z() * air.v_AB_B.z());
+  const double ca = uw > 0.0 ? air.v_AB_B.x() / uw : 1.0, sa = uw > 0.0 ? air.v_AB_B.z() / uw : 0.0;
   const double v_rates = std::max(V, kMinSpeedForRates);
 
   std::array<double, kAeroVarCount> var{};
@@ -79,8 +82,7 @@ void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, d
     const double E1 = std::exp(std::min(-M * (a - a0), 300.0));
     const double E2 = std::exp(std::min(M * (a + a0), 300.0));
     const double sigma = (1.0 + E1 + E2) / ((1.0 + E1) * (1.0 + E2));
-    const double s = std::sin(a), c = std::cos(a);
-    const double flat_plate = 2.0 * (a >= 0.0 ? 1.0 : -1.0) * s * s * c;
+    const double flat_plate = 2.0 * (a >= 0.0 ? 1.0 : -1.0) * sa * sa * ca;
     C[int(Coef::CL)] += (1.0 - sigma) * cl_static + sigma * flat_plate;
   } else {
     C[int(Coef::CL)] += cl_static;
@@ -91,7 +93,6 @@ void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, d
   }
 
   const double qS = air.qbar * ref.area;
-  const double ca = std::cos(air.alpha), sa = std::sin(air.alpha);
   // Drag opposes the relative wind exactly; lift is normal to it in the body x-z plane.
   const Vec3 wind_dir = (V > 0.0) ? Vec3(air.v_AB_B / V) : Vec3::UnitX();
   const Vec3 lift_dir(sa, 0.0, -ca);

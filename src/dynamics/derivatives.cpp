@@ -120,6 +120,9 @@ void evaluate(const AircraftModel& model, const Environment& env, const State& x
 
 void Evaluation::size_for(const AircraftModel& model) {
   const std::size_t ne = model.engines.size();
+  if (engine_thrust_n.size() == ne && tank_rate_kgps.size() == model.tanks.size() &&
+      gear.normal.size() == model.gear.size())
+    return;  // sized already: the step's case
   for (auto* v : {&engine_thrust_n, &fuel_flow_kgps, &engine_rpm, &engine_power_w, &prop_efficiency, &engine_level})
     v->resize(ne);
   tank_rate_kgps.resize(model.tanks.size());

@@ -36,6 +36,7 @@ void assign_state_layout(AircraftModel& model) {
     // The channel's own name carries its unit: elevator_rad -> actuator_elevator_rad.
     l.actuator[static_cast<std::size_t>(c)] =
         append(l.continuous, l.continuous_names, 1, [&](int) { return "actuator_" + std::string(kControlNames[c]); });
+    l.actuated.push_back(c);
   }
 
   const int n_engines = static_cast<int>(model.engines.size());

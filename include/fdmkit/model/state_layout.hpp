@@ -36,6 +36,7 @@ struct StateLayout {
   int discrete = kTurbulenceSize;
 
   std::array<int, kChannels> actuator = none();  // offset in x, or -1 (no dynamics: the command itself)
+  std::vector<int> actuated;                     // the channels that have an actuator state, in order
   std::vector<int> engine;                // offset in x of engine i's states, or -1
   std::vector<int> engine_latch;          // offset in d of engine i's latches
   int tank = -1;                          // offset in x of the first tank's fuel
