@@ -152,7 +152,8 @@ TEST(Modes, ASlowSpiralOnALargeMatrixIsStillASpiral) {
   A(3, 1) = 1.0;
   A(3, 3) = -1.0 / 2000.0;
   m.A = A;
-  const Mode& spiral = find(modes(m), "spiral");
+  const auto found = modes(m);  // kept: find() returns a reference into it
+  const Mode& spiral = find(found, "spiral");
   EXPECT_NEAR(spiral.eigenvalue.real(), -1.0 / 2000.0, 1e-12);
   ASSERT_TRUE(spiral.time_constant_s);
   EXPECT_NEAR(*spiral.time_constant_s, 2000.0, 1e-6);
