@@ -10,6 +10,8 @@
 #include "file_kind_check.hpp"
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/jsbsim_aircraft.hpp"
+#include "fdmkit/io/jsbsim_script_reader.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
 #include "fdmkit/sim/realtime_run.hpp"
@@ -31,7 +33,70 @@ struct RunArgs {
   std::string flightgear;
   int control_port = -1;
   bool lockstep = false;
+  std::string jsbsim_root;
+  std::string jsbsim_properties;
+  bool allow_unsupported = false;
 };
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t b = 0;
+  while (b <= s.size()) {
+    const std::size_t e = std::min(s.find(',', b), s.size());
+    if (e > b) out.push_back(s.substr(b, e - b));
+    b = e + 1;
+  }
+  return out;
+}
+
+// fdmkit run SCRIPT.xml: a JSBSim run script, flown with fdmkit's engine.
+void jsbsim_command(const RunArgs& a) {
+  JsbsimScriptOptions o;
+  o.root = a.jsbsim_root;
+  o.allow_unsupported = a.allow_unsupported;
+  o.out_csv = a.out.empty() ? "out/" + std::filesystem::path(a.scenario).stem().string() + ".csv" : a.out;
+  JsbsimScript script = load_jsbsim_script(a.scenario, o);
+  if (a.duration_s > 0.0) script.scenario.duration = a.duration_s;
+  if (a.dt_s > 0.0) script.scenario.dt = a.dt_s;
+  if (!a.integrator.empty()) {
+    auto k = integrator_from_name(a.integrator);
+    if (!k) throw ModelError("", 0, "--integrator", "unknown integrator '" + a.integrator + "'; expected euler, ab2, ab3, rk4 or rk45");
+    script.scenario.integrator = *k;
+  }
+  JsbsimRunOptions ro;
+  ro.jsbsim_properties = split_commas(a.jsbsim_properties);
+  ro.quiet = a.json;
+  const RunSummary r = run_jsbsim_script(script, ro);
+  if (a.json) {
+    nlohmann::json j;
+    j["script"] = a.scenario;
+    j["aircraft"] = script.scenario.aircraft->name;
+    j["jsbsim_root"] = script.root;
+    j["status"] = r.end_time_s + 0.5 * script.scenario.dt < script.scenario.duration ? "terminated by the script" : "completed";
+    j["end_time_s"] = r.end_time_s;
+    j["steps"] = r.steps;
+    j["rows"] = r.rows;
+    j["csv"] = r.csv_path;
+    j["sidecar"] = r.sidecar_path;
+    j["final_lat_deg"] = r.final_position.lat * units::kRadToDeg;
+    j["final_lon_deg"] = r.final_position.lon * units::kRadToDeg;
+    j["final_alt_msl_m"] = r.final_position.alt;
+    j["final_tas_mps"] = r.final_tas_mps;
+    j["notices"] = script.notices;
+    j["wall_time_s"] = r.wall_time_s;
+    print_json(j);
+    return;
+  }
+  std::cout << fmt::format("\n{}: JSBSim aircraft {} ({}), t = {:.3f} s after {} steps of {} s ({}){}\n", script.name,
+                           script.scenario.aircraft->name, script.scenario.aircraft_file, r.end_time_s, r.steps,
+                           script.scenario.dt, integrator_name(script.scenario.integrator),
+                           r.end_time_s + 0.5 * script.scenario.dt < script.scenario.duration ? ", terminated by the script" : "");
+  for (const std::string& n : script.notices) std::cout << "  notice: " << n << "\n";
+  std::cout << fmt::format("  final: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s\n",
+                           r.final_position.lat * units::kRadToDeg, r.final_position.lon * units::kRadToDeg,
+                           r.final_position.alt, r.final_tas_mps);
+  std::cout << fmt::format("  wrote {} rows to {} (and {}) in {:.3f} s\n", r.rows, r.csv_path, r.sidecar_path, r.wall_time_s);
+}
 
 void realtime_command(const RunArgs& a, const Scenario& s) {
   RealtimeOptions opt;
@@ -70,6 +135,10 @@ void realtime_command(const RunArgs& a, const Scenario& s) {
 }
 
 void run_command(const RunArgs& a) {
+  if (is_jsbsim_file(a.scenario, "runscript")) return jsbsim_command(a);
+  if (is_jsbsim_file(a.scenario, "fdm_config"))
+    throw ModelError(a.scenario, 0, "", "this is a JSBSim aircraft; fdmkit run takes a JSBSim script (<runscript>) that uses it, "
+                                        "and fdmkit check takes the aircraft");
   Scenario s = load_scenario(a.scenario);
   if (a.duration_s > 0.0) s.duration = a.duration_s;
   if (a.dt_s > 0.0) s.dt = a.dt_s;
@@ -146,7 +215,7 @@ void run_command(const RunArgs& a) {
 const RegisterCommand reg{"run", [](CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* sub = app.add_subcommand("run", "Simulate a scenario; write CSV and a JSON sidecar");
-  sub->add_option("scenario", args->scenario, "Scenario file (TOML)")
+  sub->add_option("scenario", args->scenario, "Scenario file (TOML) or JSBSim script (XML)")
       ->required()
       ->check(CLI::ExistingFile)
       ->check(file_of_kind({FileKind::Scenario}, "run"));
@@ -161,6 +230,9 @@ const RegisterCommand reg{"run", [](CLI::App& app) {
   sub->add_option("--flightgear", args->flightgear, "Send FlightGear native-FDM packets to HOST:PORT");
   sub->add_option("--control-port", args->control_port, "Take control datagrams on 127.0.0.1:PORT")->check(number_in(0, 65535));
   sub->add_flag("--lockstep", args->lockstep, "Wait for one control datagram before every frame");
+  sub->add_option("--jsbsim-root", args->jsbsim_root, "JSBSim root of a script (default: the nearest folder above it holding aircraft/)");
+  sub->add_option("--jsbsim-properties", args->jsbsim_properties, "Extra CSV columns named by JSBSim properties (a/b,c/d), in JSBSim's units");
+  sub->add_flag("--allow-unsupported", args->allow_unsupported, "JSBSim elements fdmkit does not handle become notices, not errors");
   sub->callback([args] { run_command(*args); });
 }};
 

@@ -6,6 +6,7 @@
 
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/daveml_eval.hpp"
+#include "fdmkit/dynamics/jsbsim_eval.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/dynamics/propulsion.hpp"
 #include "fdmkit/dynamics/substates.hpp"
@@ -64,8 +65,9 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   ev.surfaces = surface_positions(model, x, uc);
   const Controls& us = ev.surfaces;
   ev.aero_memory = model.layout.aero_memory >= 0 ? x.x[static_cast<std::size_t>(model.layout.aero_memory)] : 0.0;
-  aero_wrench(model, ev.air, ev.geodetic.alt, ev.atmosphere.density, alpha_dot, us, ws, ev);
+  if (!model.jsbsim) aero_wrench(model, ev.air, ev.geodetic.alt, ev.atmosphere.density, alpha_dot, us, ws, ev);
   thrust_wrench(model, x, us, ws, ev);
+  if (model.jsbsim) jsbsim_wrench(model, env, x, t, alpha_dot, ws, ev);  // its aerodynamics and external forces
   if (model.daveml)
     daveml_thrust_wrench(model, ev.air, ev.geodetic.alt, ev.atmosphere.density, us, ws, ev, ev.f_thrust_B, ev.m_thrust_B);
 

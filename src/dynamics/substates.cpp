@@ -1,5 +1,7 @@
 #include "fdmkit/dynamics/substates.hpp"
 
+#include <algorithm>
+
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/aero_effects.hpp"
 #include "fdmkit/dynamics/engine_state.hpp"
@@ -10,6 +12,10 @@ namespace fdmkit {
 void initialize_substates(const AircraftModel& model, State& x) {
   x.conform(model.layout);
   initialize_fuel(model, x);
+  if (model.jsbsim) {
+    const auto& d = model.jsbsim->defaults;
+    std::copy(d.begin(), d.end(), x.d.begin() + model.layout.jsbsim_properties);
+  }
 }
 
 void settle_substates(const AircraftModel& model, const Environment& env, double t,

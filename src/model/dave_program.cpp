@@ -48,6 +48,19 @@ double dave_apply(DaveProgram::Op op, double a, double b) {
     case Op::Or: return (a != 0.0 || b != 0.0) ? 1.0 : 0.0;
     case Op::Xor: return ((a != 0.0) != (b != 0.0)) ? 1.0 : 0.0;
     case Op::Not: return a == 0.0 ? 1.0 : 0.0;
+    case Op::JDiv: return b != 0.0 ? a / b : HUGE_VAL;
+    case Op::JSqrt: return a >= 0.0 ? std::sqrt(a) : -HUGE_VAL;
+    case Op::JLn: return a > 0.0 ? std::log(a) : -HUGE_VAL;
+    case Op::JLog10: return a > 0.0 ? std::log10(a) : -HUGE_VAL;
+    case Op::JLog2: return a > 0.0 ? std::log2(a) : -HUGE_VAL;
+    case Op::JFmod: return b != 0.0 ? std::fmod(a, b) : HUGE_VAL;
+    case Op::Sign: return a < 0.0 ? -1.0 : 1.0;
+    case Op::Trunc: return std::trunc(a);
+    case Op::Round: return std::round(a);
+    case Op::IMod: {
+      const int d = static_cast<int>(b);
+      return d != 0 ? static_cast<double>(static_cast<int>(a) % d) : HUGE_VAL;
+    }
     case Op::Clamp:
     case Op::Table:
     case Op::Jump:
@@ -137,9 +150,13 @@ double DaveProgram::lookup(const TableFn& t, const double* v, bool& clamped) con
 }
 
 void DaveProgram::evaluate(double* v, std::uint64_t* clamped) const {
+  evaluate_range(v, 0, static_cast<int>(tape_.size()), clamped);
+}
+
+void DaveProgram::evaluate_range(double* v, int begin, int end, std::uint64_t* clamped) const {
   const Instr* code = tape_.data();
-  const std::size_t n = tape_.size();
-  std::size_t pc = 0;
+  const auto n = static_cast<std::size_t>(end);
+  auto pc = static_cast<std::size_t>(begin);
   while (pc < n) {
     const Instr& in = code[pc++];
     switch (in.op) {

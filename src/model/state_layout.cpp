@@ -87,6 +87,13 @@ void assign_state_layout(AircraftModel& model) {
                                  [](int j) { return "law_command_" + std::to_string(j); });
     }
   }
+  if (model.jsbsim) {
+    const JsbsimModel& jm = *model.jsbsim;
+    l.jsbsim_properties = append(l.discrete, l.discrete_names, static_cast<int>(jm.defaults.size()), [&](int k) {
+      const std::string& n = jm.names[static_cast<std::size_t>(k)];
+      return n.empty() ? "jsbsim_slot_" + std::to_string(k) : "jsbsim:" + n;
+    });
+  }
   model.layout = std::move(l);
 }
 

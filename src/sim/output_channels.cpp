@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "fdmkit/dynamics/mass_state.hpp"
+#include "fdmkit/dynamics/jsbsim_eval.hpp"
 #include "fdmkit/dynamics/propulsion.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/math/units.hpp"
@@ -207,12 +208,45 @@ bool is_channel_name(std::string_view name) {
   return false;
 }
 
+namespace {
+
+// A JSBSim aircraft's property, held in its discrete state (index: the slot).
+double held_property(const OutputContext& c, int slot) {
+  return c.x.d[static_cast<std::size_t>(c.model.layout.jsbsim_properties + slot)];
+}
+// A JSBSim built-in property the aircraft does not read, computed from the instant
+// (index: the source in the high bits, a contact's number in the low byte).
+double builtin_property(const OutputContext& c, int packed) {
+  return jsbsim_builtin_value(static_cast<JsbSource>(packed >> 8), packed & 0xff, c.model, c.earth, c.x, c.ev, c.t);
+}
+
+}  // namespace
+
+std::optional<Channel> jsbsim_property_channel(const AircraftModel& model, const std::string& property) {
+  if (!model.jsbsim) return std::nullopt;
+  const std::string key = jsbsim_normalise(property);
+  if (const int slot = model.jsbsim->slot_of(key); slot >= 0)
+    return Channel{property, "JSBSim property " + key, nullptr, held_property, slot};
+  JsbSource s{};
+  int index = 0;
+  if (jsbsim_builtin(key, s, index) && index < 256)
+    return Channel{property, "JSBSim property " + key, nullptr, builtin_property, (static_cast<int>(s) << 8) | index};
+  return std::nullopt;
+}
+
 std::vector<Channel> resolve_channels(const AircraftModel& model, const std::vector<std::string>& names,
                                       const std::string& file) {
   std::vector<Channel> all = model_channels(model);
   if (names.empty()) return all;
   std::vector<Channel> out;
   for (const auto& n : names) {
+    if (model.jsbsim && n.find('/') != std::string::npos) {
+      auto ch = jsbsim_property_channel(model, n);
+      if (!ch) throw ModelError(file, 0, "jsbsim-properties", "aircraft '" + model.name + "' has no property '" + n +
+                                                                   "' and it is not a JSBSim built-in fdmkit computes (docs/jsbsim.md)");
+      out.push_back(std::move(*ch));
+      continue;
+    }
     const auto it = std::find_if(all.begin(), all.end(), [&](const Channel& c) { return c.name == n; });
     if (it == all.end()) {
       std::string known;

@@ -2,6 +2,7 @@
 
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/daveml_eval.hpp"
+#include "fdmkit/dynamics/jsbsim_eval.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/dynamics/substates.hpp"
 #include "fdmkit/dynamics/propulsion.hpp"
@@ -71,6 +72,7 @@ Simulation::Simulation(const Scenario& s)
   settle_substates(*model_, env_, 0.0, inputs_.at(0.0, base_controls_), initial_);
   // The initial state carries the control law's first commands (the t = 0 outputs use them).
   if (model_->daveml) daveml_sample_control_law(*model_, env_, inputs_.at(0.0, base_controls_), 0.0, scratch_, initial_);
+  if (model_->jsbsim) jsbsim_sample(*model_, env_, inputs_.at(0.0, base_controls_), 0.0, scratch_, initial_);
   state_ = initial_;
   before_ = initial_;
   integrator_.prepare(state_);
@@ -236,6 +238,8 @@ StepStatus Simulation::step() {
   // A DAVE-ML control law runs once per step (at the step's start time, so the state logged at
   // that time carries the commands it flies the next step with), held over the step in the state.
   if (model.daveml) daveml_sample_control_law(model, env_, inputs_.at(time(), base_controls_), time(), scratch_, state_);
+  // A JSBSim aircraft's flight-control functions run once per step on its held properties.
+  if (model.jsbsim) jsbsim_sample(model, env_, inputs_.at(time(), base_controls_), time(), scratch_, state_);
   check_failures();
   if (stop_alt_ > -1e29) {
     const Geodetic g = env_.earth.geodetic(state_.r_I(), time());
@@ -251,6 +255,10 @@ StepStatus Simulation::run(double until_s) {
     if (st != StepStatus::Ok) return st;
   }
   return StepStatus::Ok;
+}
+
+void Simulation::refresh_discrete() {
+  if (model_->jsbsim) jsbsim_sample(*model_, env_, controls(), time(), scratch_, state_);
 }
 
 Evaluation Simulation::evaluate_now() const { return evaluation_now(); }

@@ -10,6 +10,7 @@
 #include "fdmkit/model/aero_model.hpp"
 #include "fdmkit/model/daveml_model.hpp"
 #include "fdmkit/model/engine_model.hpp"
+#include "fdmkit/model/jsbsim_model.hpp"
 #include "fdmkit/model/state_layout.hpp"
 
 namespace fdmkit {
@@ -112,6 +113,8 @@ struct AircraftModel {
   std::array<ActuatorSpec, 16> actuators{};  // per control channel (layout.actuator[channel])
   // Optional DAVE-ML blocks (control law, aero, propulsion); null for native models.
   std::shared_ptr<const DaveMLModel> daveml;
+  // A JSBSim aircraft's properties, functions and bindings (io/jsbsim_aircraft.hpp); null otherwise.
+  std::shared_ptr<const JsbsimModel> jsbsim;
   // Offsets, sizes and names of the continuous and discrete states (assign_state_layout()).
   StateLayout layout;
 };

@@ -26,6 +26,10 @@ class DaveProgram {
   enum class Op : std::uint8_t {
     Copy, Neg, Add, Sub, Mul, Div, Pow, Abs, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sqrt, Exp,
     Ln, Log10, Floor, Ceil, Min, Max, Rem, Lt, Gt, Le, Ge, Eq, Ne, And, Or, Xor, Not,
+    // JSBSim's <function> semantics, which never return NaN: a quotient by zero and fmod by zero
+    // give +HUGE_VAL, sqrt of a negative and the logarithms of a non-positive number -HUGE_VAL;
+    // sign(0) = 1; integer and fraction split like modf; imod is C's int % int.
+    JDiv, JSqrt, JLn, JLog10, JLog2, JFmod, Sign, Trunc, Round, IMod,
     Clamp,        // v[dst] = clamp(v[dst], v[a], v[b])
     Table,        // v[dst] = tables[a](inputs)
     Jump,         // pc = dst
@@ -108,12 +112,17 @@ class DaveProgram {
   // Runs the tape. Inputs (and any non-computed variable) must already hold their values.
   // Table inputs limited to their breakpoints add one to *clamped each (if given).
   void evaluate(double* values, std::uint64_t* clamped = nullptr) const;
+  // Runs instructions [begin, end) only (a JSBSim aircraft keeps several blocks on one tape;
+  // jumps are absolute instruction indices inside the range).
+  void evaluate_range(double* values, int begin, int end, std::uint64_t* clamped = nullptr) const;
+  int tape_size() const { return static_cast<int>(tape_.size()); }
 
   // Interpolates one table function at the current values (exposed for tests).
   double lookup(const TableFn& t, const double* values, bool& clamped) const;
 
  private:
   friend class DaveCompiler;
+  friend class JsbsimTape;
   std::string file_;
   std::string title_;
   std::vector<Variable> variables_;  // slots [0, variable_count())

@@ -17,6 +17,8 @@
 //   engine latches         two per engine: the latched failure and the throttle a stuck lever holds
 //   DAVE-ML law outputs    the control law's commands, sampled once per step (a per_step law)
 //   DAVE-ML commands       a continuous law's scheduled commands, held between steps
+//   JSBSim properties      a JSBSim aircraft's property array (its flight-control system and a
+//                          script's events change it between steps)
 #include <array>
 #include <string>
 #include <vector>
@@ -45,6 +47,7 @@ struct StateLayout {
   int turbulence = 0;                     // offset in d
   int daveml_law = -1;                    // offset in d of a per_step law's outputs, or -1
   int daveml_commands = -1;               // offset in d of held scheduled commands, or -1
+  int jsbsim_properties = -1;             // offset in d of a JSBSim aircraft's property array, or -1
 
   std::vector<std::string> continuous_names;  // boundary names with units (state_names in Python)
   std::vector<std::string> discrete_names;

@@ -1,5 +1,6 @@
 #pragma once
 // The named output channels (CSV columns, Python arrays): snake_case SI names with units.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,5 +44,8 @@ std::vector<Channel> resolve_channels(const AircraftModel& model, const std::vec
 // Whether some aircraft has a channel of this name: one of every model's, or a part's
 // (gear_normal_<i>_n, fuel_<i>_kg, engine_<i>_thrust_n, ...). For checks made before the aircraft is known.
 bool is_channel_name(std::string_view name);
+// A JSBSim aircraft's property as a channel, in JSBSim's units (a name with '/', as JSBSim writes
+// it): its held value, or a built-in fdmkit computes from the instant. nullopt if neither.
+std::optional<Channel> jsbsim_property_channel(const AircraftModel& model, const std::string& property);
 
 }  // namespace fdmkit

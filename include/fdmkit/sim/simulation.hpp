@@ -46,6 +46,12 @@ class Simulation {
   // A state of this model's layout (State(model().layout) or one taken from state()); a state of
   // another size is refused (ModelError): its values would land in the wrong places.
   void set_state(const State& x);
+  // The discrete values, to change between steps (a script's events set a JSBSim aircraft's
+  // properties here). The continuous state is not touched, so multistep history stays valid.
+  std::vector<double>& discrete_values() { return state_.d; }
+  // Runs the between-step updates of the held values again after discrete_values() changed them
+  // (a JSBSim aircraft's flight-control functions), so the next step flies with them.
+  void refresh_discrete();
   Controls controls() const { return inputs_.at(time(), base_controls_); }
   Controls controls_at(double t) const { return inputs_.at(t, base_controls_); }
   void set_base_controls(const Controls& u) { base_controls_ = u; }

@@ -1,0 +1,30 @@
+#pragma once
+// A JSBSim aircraft in the step (model/jsbsim_model.hpp): its built-in properties from the
+// instant's evaluation, its aerodynamics tape summed per axis, its external forces, and, between
+// steps, its flight-control functions on the property array held in the discrete state.
+#include "fdmkit/dynamics/derivatives.hpp"
+#include "fdmkit/env/environment.hpp"
+#include "fdmkit/model/jsbsim_model.hpp"
+
+namespace fdmkit {
+
+// Aerodynamic forces and moments (ev.f_aero_B, ev.m_aero_B, about the CG) and the external
+// reactions (added to ev.f_thrust_B, ev.m_thrust_B) of a JSBSim aircraft. ev must hold this
+// instant's air data, position, attitude and mass properties. No allocation.
+void jsbsim_wrench(const AircraftModel& model, const Environment& env, const State& x, double t,
+                   double alpha_dot, Workspace& ws, Evaluation& ev);
+
+// Between steps: the built-in properties of the state x at time t, then the aerodynamics and the
+// flight-control functions, written into the held property array of x (its discrete state).
+void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
+                   Workspace& ws, State& x);
+
+// A JSBSim built-in property of an evaluated instant (ev from evaluate() of x at t), in its unit.
+double jsbsim_builtin_value(JsbSource source, int index, const AircraftModel& model, const EarthModel& earth,
+                            const State& x, const Evaluation& ev, double t);
+
+// The held property array of x (StateLayout::jsbsim_properties), nullptr for other models.
+const double* jsbsim_properties(const AircraftModel& model, const State& x);
+double* jsbsim_properties(const AircraftModel& model, State& x);
+
+}  // namespace fdmkit

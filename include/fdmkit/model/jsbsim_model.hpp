@@ -1,0 +1,98 @@
+#pragma once
+// A JSBSim aircraft (<fdm_config>) compiled for fdmkit's step: its properties are the slots of one
+// value array, every <function> of the file is one DaveProgram tape over that array, and the
+// JSBSim built-in properties the files read are bound, at load, to fdmkit's own quantities in
+// JSBSim's units and signs. The array is held in the discrete state between steps (the flight
+// control system and a script's events read and write it there, StateLayout::jsbsim_properties);
+// each derivative evaluation copies it, writes the instant's quantities into it and runs the
+// aerodynamics range of the tape. Built by io/jsbsim_aircraft.hpp; immutable afterwards.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fdmkit/math/rotation.hpp"
+#include "fdmkit/model/dave_program.hpp"
+
+namespace fdmkit {
+
+// JSBSim built-in properties fdmkit computes, each in JSBSim's unit (the name says it).
+enum class JsbSource : std::uint8_t {
+  // aero/
+  QbarPsf, QbarAreaLbs, AlphaRad, AlphaDeg, BetaRad, BetaDeg, MagBetaRad, AlphaDotRadSec,
+  Bi2Vel, Ci2Vel,
+  // velocities/ (relative to the air mass: -aero-; relative to the Earth otherwise)
+  VtFps, VtrueKts, VcKts, VcFps, Mach, UAeroFps, VAeroFps, WAeroFps, PAeroRadSec, QAeroRadSec,
+  RAeroRadSec, UFps, VFps, WFps, PRadSec, QRadSec, RRadSec, PiRadSec, QiRadSec, RiRadSec,
+  VNorthFps, VEastFps, VDownFps, HDotFps, VgFps, EciXFps, EciYFps, EciZFps, EciMagFps,
+  // position/ and attitude/
+  HSlFt, HSlMeters, HAglFt, LatGeodDeg, LatGeodRad, LatGcDeg, LatGcRad, LongGcDeg, LongGcRad,
+  RadiusFt, PhiRad, ThetaRad, PsiRad, PhiDeg, ThetaDeg, PsiDeg, GammaRad, GammaDeg,
+  // atmosphere/
+  RhoSlugsFt3, TemperatureR, PressurePsf, SoundSpeedFps,
+  // inertia/ and simulation/
+  WeightLbs, MassSlugs, SimTimeSec,
+  // forces/ and moments/ (body axes, about the CG; of the instant's evaluation, for outputs and the
+  // flight-control system), inertia/cg-x-in (structural frame)
+  FbxAeroLbs, FbyAeroLbs, FbzAeroLbs, LAeroLbsft, MAeroLbsft, NAeroLbsft, FbxPropLbs, FbxGearLbs, FbzGearLbs, CgXIn,
+  // contact/unit[i]/ and gear/unit[i]/ (index in JsbSourceBinding::index)
+  ContactWow, ContactCompressionFt,
+};
+
+struct JsbSourceBinding {
+  int slot = -1;
+  JsbSource source = JsbSource::QbarPsf;
+  int index = 0;  // contact index where the source has one
+};
+
+// The axes of <aerodynamics>: JSBSim sums every function of an axis; forces in lbs, moments in
+// lbs ft about the aerodynamic reference point.
+enum class JsbForceAxes : std::uint8_t { Wind, Body, BodyAxialNormal, Stability };
+enum class JsbMomentAxes : std::uint8_t { Body, Stability, Wind };
+
+// An <external_reactions> <force>: a magnitude (lbs) along a direction at a location.
+enum class JsbForceFrame : std::uint8_t { Body, Wind, Local, Inertial };
+struct JsbExternalForce {
+  std::string name;
+  int magnitude_slot = -1;                 // lbs
+  JsbForceFrame frame = JsbForceFrame::Body;
+  std::array<int, 3> direction_slots{};    // the direction's x, y, z (normalised when applied)
+  Vec3 location_B = Vec3::Zero();          // from the body reference origin, m
+};
+
+struct JsbsimModel {
+  DaveProgramPtr program;                  // every function, over the property array
+  std::vector<double> defaults;            // every slot's start value (constants, declared values)
+  std::vector<std::string> names;          // the property of each slot ("" for tape temporaries)
+  std::vector<JsbSourceBinding> sources;   // written before each evaluation
+  bool reads_alpha_dot = false;            // a function reads aero/alphadot-rad_sec
+
+  // Instructions [0, aero_end) of the tape: <aerodynamics> (its own functions, then each axis).
+  int aero_end = 0;
+  JsbForceAxes force_axes = JsbForceAxes::Wind;
+  JsbMomentAxes moment_axes = JsbMomentAxes::Body;
+  std::array<int, 3> force_slots{-1, -1, -1};   // the axis sums (DRAG SIDE LIFT, or X Y Z)
+  std::array<int, 3> moment_slots{-1, -1, -1};  // ROLL PITCH YAW
+  // Instructions [aero_end, fcs_end): <flight_control>, <autopilot> and <system> fcs_functions,
+  // run once per step between steps, as JSBSim runs its flight-control system once per frame.
+  int fcs_end = 0;
+  std::vector<JsbExternalForce> external_forces;
+
+  // Slots fdmkit writes back for logging and reads (JSBSim's fcs/... positions), -1 if absent.
+  struct Outputs {
+    int elevator_pos_rad = -1, left_aileron_pos_rad = -1, rudder_pos_rad = -1, flap_pos_deg = -1;
+  } outputs;
+
+  int slot_of(const std::string& property) const;  // -1 if the aircraft has no such property
+};
+
+// A property name as JSBSim's property tree sees it: trimmed, no leading '/', "[0]" dropped (a
+// node without an index is index 0), so `contact/unit/WOW` and `contact/unit[0]/WOW` are one.
+std::string jsbsim_normalise(std::string name);
+// Whether fdmkit computes this (normalised) JSBSim built-in property; index: a contact's number.
+bool jsbsim_builtin(const std::string& normalised, JsbSource& source, int& index);
+
+using JsbsimModelPtr = std::shared_ptr<const JsbsimModel>;
+
+}  // namespace fdmkit

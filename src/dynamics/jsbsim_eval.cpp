@@ -1,0 +1,280 @@
+// A JSBSim aircraft in the step: built-in properties in, aerodynamics tape, forces out.
+#include "fdmkit/dynamics/jsbsim_eval.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fdmkit/env/atmosphere.hpp"
+#include "fdmkit/model/jsbsim_model.hpp"
+
+namespace fdmkit {
+namespace {
+
+constexpr double kFt = 0.3048;                  // m
+constexpr double kKt = 1852.0 / 3600.0;         // m/s
+constexpr double kLbf = 4.4482216152605;        // N
+constexpr double kPsf = kLbf / (kFt * kFt);     // Pa
+constexpr double kSlug = kLbf / kFt;            // kg (lbf s^2 / ft)
+constexpr double kSlugFt3 = kSlug / (kFt * kFt * kFt);  // kg/m^3
+constexpr double kLb = 0.45359237;              // kg
+constexpr double kRankine = 5.0 / 9.0;          // K
+constexpr double kDeg = M_PI / 180.0;
+
+// Calibrated airspeed from the impact pressure (isentropic below Mach 1, Rayleigh's pitot
+// formula above), on the US 1976 sea-level pressure and speed of sound.
+double calibrated_airspeed(double mach, double pressure) {
+  const double p0 = us1976::kSeaLevelPressure;
+  const double a0 = std::sqrt(1.4 * us1976::kGasConstant / us1976::kMolarMass * us1976::kSeaLevelTemperature);
+  auto impact_ratio = [](double m) {  // qc / p at Mach m
+    const double m2 = m * m;
+    if (m <= 1.0) return std::pow(1.0 + 0.2 * m2, 3.5) - 1.0;
+    return std::pow(1.2 * m2, 3.5) * std::pow(6.0 / (7.0 * m2 - 1.0), 2.5) - 1.0;
+  };
+  const double x = impact_ratio(std::max(mach, 0.0)) * pressure / p0;  // qc / p0
+  if (x <= impact_ratio(1.0)) return a0 * std::sqrt(5.0 * (std::pow(x + 1.0, 2.0 / 7.0) - 1.0));
+  double lo = 1.0, hi = 20.0;  // the supersonic branch increases monotonically
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (impact_ratio(mid) < x ? lo : hi) = mid;
+  }
+  return a0 * 0.5 * (lo + hi);
+}
+
+struct Instant;
+double instant_mass(const Instant& in);
+
+struct Instant {
+  const AircraftModel& model;
+  const EarthModel& earth;
+  const State& x;
+  const Evaluation& ev;
+  double t;
+  double alpha_dot;
+};
+
+double source_value(const JsbSourceBinding& b, const Instant& in) {
+  const Evaluation& ev = in.ev;
+  const AirData& air = ev.air;
+  const Mat3 R_NB = ev.R_IN.transpose() * ev.R_IB;
+  auto v_EB_B = [&] { return Vec3(R_NB.transpose() * ev.v_EB_N); };
+  auto w_EB_B = [&] { return Vec3(in.x.w_IB_B() - ev.R_IB.transpose() * in.earth.omega_IE_I()); };
+  auto euler = [&] { return euler_from_rotation(R_NB); };
+  auto half_span_over_v = [&](double len) { return air.tas > 0.0 ? len / (2.0 * air.tas) : 0.0; };
+  auto lat_gc = [&] {
+    const Ellipsoid& e = in.earth.ellipsoid;
+    const double s = std::sin(ev.geodetic.lat), c = std::cos(ev.geodetic.lat);
+    const double N = e.a / std::sqrt(1.0 - e.e2() * s * s);
+    return std::atan2((N * (1.0 - e.e2()) + ev.geodetic.alt) * s, (N + ev.geodetic.alt) * c);
+  };
+  using S = JsbSource;
+  switch (b.source) {
+    case S::QbarPsf: return air.qbar / kPsf;
+    case S::QbarAreaLbs: return air.qbar * in.model.reference.area / kLbf;
+    case S::AlphaRad: return air.alpha;
+    case S::AlphaDeg: return air.alpha / kDeg;
+    case S::BetaRad: return air.beta;
+    case S::BetaDeg: return air.beta / kDeg;
+    case S::MagBetaRad: return std::abs(air.beta);
+    case S::AlphaDotRadSec: return in.alpha_dot;
+    case S::Bi2Vel: return half_span_over_v(in.model.reference.span);
+    case S::Ci2Vel: return half_span_over_v(in.model.reference.chord);
+    case S::VtFps: return air.tas / kFt;
+    case S::VtrueKts: return air.tas / kKt;
+    case S::VcKts: return calibrated_airspeed(air.mach, ev.atmosphere.pressure) / kKt;
+    case S::VcFps: return calibrated_airspeed(air.mach, ev.atmosphere.pressure) / kFt;
+    case S::Mach: return air.mach;
+    case S::UAeroFps: return air.v_AB_B.x() / kFt;
+    case S::VAeroFps: return air.v_AB_B.y() / kFt;
+    case S::WAeroFps: return air.v_AB_B.z() / kFt;
+    case S::PAeroRadSec: return air.w_AB_B.x();
+    case S::QAeroRadSec: return air.w_AB_B.y();
+    case S::RAeroRadSec: return air.w_AB_B.z();
+    case S::UFps: return v_EB_B().x() / kFt;
+    case S::VFps: return v_EB_B().y() / kFt;
+    case S::WFps: return v_EB_B().z() / kFt;
+    case S::PRadSec: return w_EB_B().x();
+    case S::QRadSec: return w_EB_B().y();
+    case S::RRadSec: return w_EB_B().z();
+    case S::PiRadSec: return in.x.w_IB_B().x();
+    case S::QiRadSec: return in.x.w_IB_B().y();
+    case S::RiRadSec: return in.x.w_IB_B().z();
+    case S::VNorthFps: return ev.v_EB_N.x() / kFt;
+    case S::VEastFps: return ev.v_EB_N.y() / kFt;
+    case S::VDownFps: return ev.v_EB_N.z() / kFt;
+    case S::HDotFps: return -ev.v_EB_N.z() / kFt;
+    case S::VgFps: return std::hypot(ev.v_EB_N.x(), ev.v_EB_N.y()) / kFt;
+    case S::EciXFps: return in.x.v_IB_I().x() / kFt;
+    case S::EciYFps: return in.x.v_IB_I().y() / kFt;
+    case S::EciZFps: return in.x.v_IB_I().z() / kFt;
+    case S::EciMagFps: return in.x.v_IB_I().norm() / kFt;
+    case S::HSlFt: return ev.geodetic.alt / kFt;
+    case S::HSlMeters: return ev.geodetic.alt;
+    case S::HAglFt: return ev.height_agl / kFt;
+    case S::LatGeodDeg: return ev.geodetic.lat / kDeg;
+    case S::LatGeodRad: return ev.geodetic.lat;
+    case S::LatGcDeg: return lat_gc() / kDeg;
+    case S::LatGcRad: return lat_gc();
+    case S::LongGcDeg: return ev.geodetic.lon / kDeg;
+    case S::LongGcRad: return ev.geodetic.lon;
+    case S::RadiusFt: return in.x.r_I().norm() / kFt;
+    case S::PhiRad: return euler().phi;
+    case S::ThetaRad: return euler().theta;
+    case S::PsiRad: { const double p = euler().psi; return p < 0.0 ? p + 2.0 * M_PI : p; }
+    case S::PhiDeg: return euler().phi / kDeg;
+    case S::ThetaDeg: return euler().theta / kDeg;
+    case S::PsiDeg: { const double p = euler().psi / kDeg; return p < 0.0 ? p + 360.0 : p; }
+    case S::GammaRad: return std::atan2(-ev.v_EB_N.z(), std::hypot(ev.v_EB_N.x(), ev.v_EB_N.y()));
+    case S::GammaDeg: return std::atan2(-ev.v_EB_N.z(), std::hypot(ev.v_EB_N.x(), ev.v_EB_N.y())) / kDeg;
+    case S::RhoSlugsFt3: return ev.atmosphere.density / kSlugFt3;
+    case S::TemperatureR: return ev.atmosphere.temperature / kRankine;
+    case S::PressurePsf: return ev.atmosphere.pressure / kPsf;
+    case S::SoundSpeedFps: return ev.atmosphere.sound_speed / kFt;
+    case S::WeightLbs: return instant_mass(in) / kLb;
+    case S::MassSlugs: return instant_mass(in) / kSlug;
+    case S::SimTimeSec: return in.t;
+    case S::FbxAeroLbs: return ev.f_aero_B.x() / kLbf;
+    case S::FbyAeroLbs: return ev.f_aero_B.y() / kLbf;
+    case S::FbzAeroLbs: return ev.f_aero_B.z() / kLbf;
+    case S::LAeroLbsft: return ev.m_aero_B.x() / (kLbf * kFt);
+    case S::MAeroLbsft: return ev.m_aero_B.y() / (kLbf * kFt);
+    case S::NAeroLbsft: return ev.m_aero_B.z() / (kLbf * kFt);
+    case S::FbxPropLbs: return ev.f_thrust_B.x() / kLbf;
+    case S::FbxGearLbs: return ev.gear.f_B.x() / kLbf;
+    case S::FbzGearLbs: return ev.gear.f_B.z() / kLbf;
+    case S::CgXIn: return -(ev.mass.mass > 0.0 ? ev.mass.cg_B : in.model.mass.cg_B).x() / 0.0254;
+    case S::ContactWow: {
+      const auto i = static_cast<std::size_t>(b.index);
+      return i < ev.gear.compression.size() && ev.gear.compression[i] > 0.0 ? 1.0 : 0.0;
+    }
+    case S::ContactCompressionFt: {
+      const auto i = static_cast<std::size_t>(b.index);
+      return i < ev.gear.compression.size() ? ev.gear.compression[i] / kFt : 0.0;
+    }
+  }
+  return 0.0;
+}
+
+double instant_mass(const Instant& in) { return in.ev.mass.mass > 0.0 ? in.ev.mass.mass : in.model.mass.mass; }
+
+void write_sources(const JsbsimModel& jm, const Instant& in, double* v) {
+  for (const JsbSourceBinding& b : jm.sources) v[b.slot] = source_value(b, in);
+}
+
+// Wind axes to body axes (JSBSim's Tw2b): the columns are the wind axes' unit vectors in body axes.
+Mat3 wind_to_body(double alpha, double beta) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  Mat3 m;
+  m << ca * cb, -ca * sb, -sa,
+       sb, cb, 0.0,
+       sa * cb, -sa * sb, ca;
+  return m;
+}
+
+// Stability axes to body axes: a rotation by alpha about y.
+Mat3 stability_to_body(double alpha) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  Mat3 m;
+  m << ca, 0.0, -sa,
+       0.0, 1.0, 0.0,
+       sa, 0.0, ca;
+  return m;
+}
+
+Vec3 sum_of(const std::array<int, 3>& slots, const double* v) {
+  Vec3 s = Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+    if (slots[static_cast<std::size_t>(k)] >= 0) s[k] = v[slots[static_cast<std::size_t>(k)]];
+  return s;
+}
+
+}  // namespace
+
+double jsbsim_builtin_value(JsbSource source, int index, const AircraftModel& model, const EarthModel& earth,
+                            const State& x, const Evaluation& ev, double t) {
+  return source_value(JsbSourceBinding{-1, source, index}, Instant{model, earth, x, ev, t, 0.0});
+}
+
+const double* jsbsim_properties(const AircraftModel& model, const State& x) {
+  return model.jsbsim ? x.d.data() + model.layout.jsbsim_properties : nullptr;
+}
+
+double* jsbsim_properties(const AircraftModel& model, State& x) {
+  return model.jsbsim ? x.d.data() + model.layout.jsbsim_properties : nullptr;
+}
+
+void jsbsim_wrench(const AircraftModel& model, const Environment& env, const State& x, double t,
+                   double alpha_dot, Workspace& ws, Evaluation& ev) {
+  const JsbsimModel& jm = *model.jsbsim;
+  DaveProgram::Values v;
+  const double* held = jsbsim_properties(model, x);
+  std::copy(held, held + jm.defaults.size(), v.data());
+  write_sources(jm, Instant{model, env.earth, x, ev, t, alpha_dot}, v.data());
+  jm.program->evaluate_range(v.data(), 0, jm.aero_end, &ws.clamped_lookups);
+
+  const AirData& air = ev.air;
+  Vec3 f = sum_of(jm.force_slots, v.data()) * kLbf;
+  switch (jm.force_axes) {
+    case JsbForceAxes::Body: break;
+    case JsbForceAxes::BodyAxialNormal: f.x() = -f.x(); f.z() = -f.z(); break;
+    case JsbForceAxes::Wind: f.x() = -f.x(); f.z() = -f.z(); f = wind_to_body(air.alpha, air.beta) * f; break;
+    case JsbForceAxes::Stability: f.x() = -f.x(); f.z() = -f.z(); f = stability_to_body(air.alpha) * f; break;
+  }
+  Vec3 m = sum_of(jm.moment_slots, v.data()) * (kLbf * kFt);
+  switch (jm.moment_axes) {
+    case JsbMomentAxes::Body: break;
+    case JsbMomentAxes::Stability: m = stability_to_body(air.alpha) * m; break;
+    case JsbMomentAxes::Wind: m = wind_to_body(air.alpha, air.beta) * m; break;
+  }
+  const Vec3& cg = cg_of(model, ev);
+  ev.f_aero_B = f;
+  ev.m_aero_B = m + (model.reference.aero_reference_point_B - cg).cross(f);
+  // Coefficients for the log: CL and CD along and across the relative wind, moments per unit qS.
+  const double qS = air.qbar * model.reference.area;
+  if (qS > 0.0) {
+    const Vec3 f_W = wind_to_body(air.alpha, air.beta).transpose() * f;
+    ev.coefficients.fill(0.0);
+    ev.coefficients[int(Coef::CD)] = -f_W.x() / qS;
+    ev.coefficients[int(Coef::CY)] = f.y() / qS;
+    ev.coefficients[int(Coef::CL)] = -f_W.z() / qS;
+    ev.coefficients[int(Coef::CX)] = f.x() / qS;
+    ev.coefficients[int(Coef::CZ)] = f.z() / qS;
+    ev.coefficients[int(Coef::Cl)] = ev.m_aero_B.x() / (qS * model.reference.span);
+    ev.coefficients[int(Coef::Cm)] = ev.m_aero_B.y() / (qS * model.reference.chord);
+    ev.coefficients[int(Coef::Cn)] = ev.m_aero_B.z() / (qS * model.reference.span);
+  }
+
+  // External reactions: a magnitude along a unit direction given in its frame, at its location.
+  const Mat3 R_BI = ev.R_IB.transpose();
+  for (const JsbExternalForce& e : jm.external_forces) {
+    const double mag = v[e.magnitude_slot] * kLbf;
+    if (mag == 0.0) continue;
+    Vec3 dir(v[e.direction_slots[0]], v[e.direction_slots[1]], v[e.direction_slots[2]]);
+    const double n = dir.norm();
+    if (!(n > 0.0)) continue;
+    dir /= n;
+    Vec3 d_B;
+    switch (e.frame) {
+      case JsbForceFrame::Body: d_B = dir; break;
+      case JsbForceFrame::Wind: d_B = wind_to_body(air.alpha, air.beta) * dir; break;
+      case JsbForceFrame::Local: d_B = R_BI * (ev.R_IN * dir); break;
+      case JsbForceFrame::Inertial: d_B = R_BI * dir; break;
+    }
+    const Vec3 fe = mag * d_B;
+    ev.f_thrust_B += fe;
+    ev.m_thrust_B += (e.location_B - cg).cross(fe);
+  }
+}
+
+void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
+                   Workspace& ws, State& x) {
+  const JsbsimModel& jm = *model.jsbsim;
+  Evaluation& ev = ws.scratch;
+  evaluate(model, env, x, u, t, ws, ev);
+  double* v = jsbsim_properties(model, x);
+  write_sources(jm, Instant{model, env.earth, x, ev, t, 0.0}, v);
+  // The aerodynamics once more, so that their functions' values are held for the flight-control
+  // system and the script (JSBSim's order within a frame), then the flight-control functions.
+  jm.program->evaluate_range(v, 0, jm.fcs_end, &ws.clamped_lookups);
+}
+
+}  // namespace fdmkit

@@ -1,0 +1,502 @@
+// <fdm_config> into fdmkit's AircraftModel (JSBSim.xsd defines the elements; JSBSim's
+// FGAerodynamics, FGMassBalance, FGGroundReactions and FGExternalReactions what they mean).
+#include "fdmkit/io/jsbsim_aircraft.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "fdmkit/dynamics/mass_state.hpp"
+#include "fdmkit/io/error.hpp"
+#include "jsbsim_xml.hpp"
+
+namespace fdmkit {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kFt = 0.3048;
+
+// The flight-control system's own properties (JSBSim's FGFCS): they exist, with these values,
+// whether or not a channel writes them.
+void declare_fcs_builtins(JsbsimTape& tape) {
+  for (const char* p : {"fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm", "fcs/rudder-cmd-norm", "fcs/flap-cmd-norm",
+                        "fcs/speedbrake-cmd-norm", "fcs/spoiler-cmd-norm", "fcs/pitch-trim-cmd-norm",
+                        "fcs/roll-trim-cmd-norm", "fcs/yaw-trim-cmd-norm", "fcs/steer-cmd-norm",
+                        "fcs/left-brake-cmd-norm", "fcs/right-brake-cmd-norm", "fcs/center-brake-cmd-norm",
+                        "fcs/left-aileron-pos-rad", "fcs/left-aileron-pos-deg", "fcs/left-aileron-pos-norm",
+                        "fcs/right-aileron-pos-rad", "fcs/right-aileron-pos-deg", "fcs/right-aileron-pos-norm",
+                        "fcs/elevator-pos-rad", "fcs/elevator-pos-deg", "fcs/elevator-pos-norm",
+                        "fcs/rudder-pos-rad", "fcs/rudder-pos-deg", "fcs/rudder-pos-norm",
+                        "fcs/flap-pos-rad", "fcs/flap-pos-deg", "fcs/flap-pos-norm",
+                        "fcs/speedbrake-pos-rad", "fcs/speedbrake-pos-deg", "fcs/speedbrake-pos-norm",
+                        "fcs/spoiler-pos-rad", "fcs/spoiler-pos-deg", "fcs/spoiler-pos-norm"})
+    tape.declare(p, 0.0);
+  tape.declare("gear/gear-cmd-norm", 1.0);
+  tape.declare("gear/gear-pos-norm", 1.0);
+}
+
+struct Reader {
+  const JsbsimLoadOptions& opts;
+  JsbsimAircraft& out;
+  std::string aircraft_dir;
+  AircraftModel model;
+  JsbsimModel jm;
+  JsbsimTape tape;
+  std::vector<std::unique_ptr<JsbDocument>> docs;  // kept alive: nodes point into them
+
+  // Unsupported: an error, or with --allow-unsupported a notice.
+  void unsupported(const JsbFile& f, const pugi::xml_node& n, const std::string& what) {
+    const std::string msg = f.path + ":" + std::to_string(f.line_of(n)) + ": <" + n.name() + ">: " + what;
+    if (!opts.allow_unsupported)
+      throw ModelError(f.path, f.line_of(n), std::string("<") + n.name() + ">",
+                       what + " (--allow-unsupported turns this into a notice; docs/jsbsim.md lists what is supported)");
+    out.notices.push_back(msg);
+  }
+  void notice(const JsbFile& f, const pugi::xml_node& n, const std::string& what) {
+    out.notices.push_back(f.path + ":" + std::to_string(f.line_of(n)) + ": <" + n.name() + ">: " + what);
+  }
+
+  void property_declaration(const JsbFile& f, const pugi::xml_node& p) {
+    const double v = p.attribute("value") ? p.attribute("value").as_double() : 0.0;
+    const int slot = tape.find(jsb_text(p));
+    if (slot >= 0 && tape.is_written(slot)) {
+      if (p.attribute("value")) tape.set_default(slot, v);
+      return;
+    }
+    if (jsb_text(p).empty()) jsb_fail(f, p, "a property declaration needs a name");
+    tape.declare(jsb_text(p), v);
+  }
+
+  void metrics(const JsbFile& f, const pugi::xml_node& m) {
+    for (pugi::xml_node c : m.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string n = c.name();
+      static const char* known[] = {"wingarea", "wingspan", "chord", "htailarea", "htailarm", "vtailarea", "vtailarm", "wing_incidence", "location"};
+      if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; }))
+        unsupported(f, c, "unknown metrics element; supported: wingarea, wingspan, chord, htailarea, htailarm, vtailarea, vtailarm, wing_incidence, location");
+    }
+    const double S = jsb_child_number(f, m, "wingarea", JsbDim::Area, "FT2", 0.0, true);
+    const double b = jsb_child_number(f, m, "wingspan", JsbDim::Length, "FT", 0.0, true);
+    const double c = jsb_child_number(f, m, "chord", JsbDim::Length, "FT", 0.0, true);
+    const double Sh = jsb_child_number(f, m, "htailarea", JsbDim::Area, "FT2", 0.0);
+    const double lh = jsb_child_number(f, m, "htailarm", JsbDim::Length, "FT", 0.0);
+    const double Sv = jsb_child_number(f, m, "vtailarea", JsbDim::Area, "FT2", 0.0);
+    const double lv = jsb_child_number(f, m, "vtailarm", JsbDim::Length, "FT", 0.0);
+    const double iw = jsb_child_number(f, m, "wing_incidence", JsbDim::Angle, "DEG", 0.0);
+    if (!(S > 0.0) || !(b > 0.0) || !(c > 0.0)) jsb_fail(f, m, "wingarea, wingspan and chord must be positive");
+    model.reference.area = S;
+    model.reference.span = b;
+    model.reference.chord = c;
+    for (pugi::xml_node loc : m.children("location")) {
+      const std::string name = loc.attribute("name").value();
+      const Vec3 p = jsb_location_B(f, loc);
+      if (name == "AERORP") model.reference.aero_reference_point_B = p;
+      else if (name != "EYEPOINT" && name != "VRP") unsupported(f, loc, "location name must be AERORP, EYEPOINT or VRP, got '" + name + "'");
+    }
+    const double ft2 = kFt * kFt;
+    tape.declare("metrics/Sw-sqft", S / ft2);
+    tape.declare("metrics/bw-ft", b / kFt);
+    tape.declare("metrics/cbarw-ft", c / kFt);
+    tape.declare("metrics/Sh-sqft", Sh / ft2);
+    tape.declare("metrics/lh-ft", lh / kFt);
+    tape.declare("metrics/Sv-sqft", Sv / ft2);
+    tape.declare("metrics/lv-ft", lv / kFt);
+    tape.declare("metrics/iw-rad", iw);
+    tape.declare("metrics/iw-deg", iw * 180.0 / M_PI);
+    tape.declare("metrics/lh-norm", lh / c);
+    tape.declare("metrics/lv-norm", lv / b);
+    tape.declare("metrics/vbarh-norm", Sh * lh / (S * c));
+    tape.declare("metrics/vbarv-norm", Sv * lv / (S * b));
+  }
+
+  Mat3 inertia_matrix(const JsbFile& f, const pugi::xml_node& n) {
+    auto I = [&](const char* k) { return jsb_child_number(f, n, k, JsbDim::Inertia, "SLUG*FT2", 0.0); };
+    const double xx = I("ixx"), yy = I("iyy"), zz = I("izz"), xy = I("ixy"), xz = I("ixz"), yz = I("iyz");
+    // JSBSim's sign convention for the products (FGMassBalance): negated unless told otherwise.
+    const bool negated = std::strcmp(n.attribute("negated_crossproduct_inertia").value(), "false") != 0;
+    Mat3 J;
+    if (negated) J << xx, -xy, xz, -xy, yy, -yz, xz, -yz, zz;
+    else J << xx, xy, -xz, xy, yy, yz, -xz, yz, zz;
+    return J;
+  }
+
+  void mass_balance(const JsbFile& f, const pugi::xml_node& m) {
+    for (pugi::xml_node c : m.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string n = c.name();
+      static const char* known[] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz", "emptywt", "location", "pointmass"};
+      if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; }))
+        unsupported(f, c, "unknown mass_balance element; supported: ixx, iyy, izz, ixy, ixz, iyz, emptywt, location (CG), pointmass");
+    }
+    MassProperties& e = model.empty_mass;
+    e.mass = jsb_child_number(f, m, "emptywt", JsbDim::Mass, "LBS", 0.0, true);
+    if (!(e.mass > 0.0)) jsb_fail(f, m, "emptywt must be positive");
+    const pugi::xml_node cg = m.child("location");
+    if (!cg) jsb_fail(f, m, "missing <location name=\"CG\">");
+    e.cg_B = jsb_location_B(f, cg);
+    e.inertia_B = inertia_matrix(f, m);
+    e.inertia_inv_B = e.inertia_B.inverse();
+    int k = 0;
+    for (pugi::xml_node pm : m.children("pointmass")) {
+      PointMass p;
+      p.name = pm.attribute("name").value();
+      if (p.name.empty()) p.name = "pointmass_" + std::to_string(k);
+      p.mass = jsb_child_number(f, pm, "weight", JsbDim::Mass, "LBS", 0.0, true);
+      const pugi::xml_node loc = pm.child("location");
+      if (!loc) jsb_fail(f, pm, "missing <location>");
+      p.position_B = jsb_location_B(f, loc);
+      if (pm.child("form")) unsupported(f, pm.child("form"), "point-mass forms (tube, sphere ...) are not supported yet");
+      if (pm.child("ixx") || pm.child("iyy") || pm.child("izz")) p.inertia_B = inertia_matrix(f, pm);
+      tape.declare("inertia/pointmass-weight-lbs[" + std::to_string(k) + "]", p.mass / 0.45359237);
+      model.point_masses.push_back(p);
+      ++k;
+    }
+    tape.declare("inertia/empty-weight-lbs", e.mass / 0.45359237);
+    model.mass = loaded_mass_properties(model, {});
+  }
+
+  void ground_reactions(const JsbFile& f, const pugi::xml_node& g) {
+    for (pugi::xml_node c : g.children()) {
+      if (c.type() != pugi::node_element) continue;
+      if (std::strcmp(c.name(), "contact") != 0) { unsupported(f, c, "only <contact> elements are supported in ground_reactions"); continue; }
+      const std::string type = c.attribute("type").value();
+      if (type != "BOGEY" && type != "STRUCTURE") jsb_fail(f, c, "contact type must be BOGEY or STRUCTURE, got '" + type + "'");
+      GearContact gc;
+      gc.name = c.attribute("name").value();
+      const pugi::xml_node loc = c.child("location");
+      if (!loc) jsb_fail(f, c, "missing <location>");
+      gc.position_B = jsb_location_B(f, loc);
+      gc.spring = jsb_child_number(f, c, "spring_coeff", JsbDim::Spring, "LBS/FT", 0.0, true);
+      gc.damping = jsb_child_number(f, c, "damping_coeff", JsbDim::Damping, "LBS/FT/SEC", 0.0);
+      gc.rebound_damping = jsb_child_number(f, c, "damping_coeff_rebound", JsbDim::Damping, "LBS/FT/SEC", gc.damping);
+      const double mu_s = jsb_child_number(f, c, "static_friction", JsbDim::None, nullptr, 0.0);
+      const double mu_d = jsb_child_number(f, c, "dynamic_friction", JsbDim::None, nullptr, mu_s);
+      // fdmkit's tyre has one sliding coefficient: JSBSim's dynamic friction (the one that acts
+      // while the tyre slides, which is how contacts spend their time in these runs).
+      gc.static_friction = mu_d;
+      gc.rolling_friction = jsb_child_number(f, c, "rolling_friction", JsbDim::None, nullptr, 0.0);
+      gc.max_steer = jsb_child_number(f, c, "max_steer", JsbDim::Angle, "DEG", 0.0);
+      gc.steerable = gc.max_steer != 0.0;
+      const std::string brake = jsb_text(c.child("brake_group"));
+      if (brake == "LEFT") gc.brake = BrakeGroup::Left;
+      else if (brake == "RIGHT") gc.brake = BrakeGroup::Right;
+      else if (!brake.empty() && brake != "NONE")
+        unsupported(f, c.child("brake_group"), "brake group '" + brake + "' is not supported yet (LEFT, RIGHT, NONE are)");
+      gc.retractable = c.child("retractable") && jsb_number(f, c.child("retractable"), JsbDim::None, nullptr) != 0.0;
+      for (pugi::xml_node k : c.children()) {
+        if (k.type() != pugi::node_element) continue;
+        const std::string n = k.name();
+        static const char* known[] = {"location", "spring_coeff", "damping_coeff", "damping_coeff_rebound", "static_friction",
+                                      "dynamic_friction", "rolling_friction", "max_steer", "brake_group", "retractable"};
+        if (std::none_of(std::begin(known), std::end(known), [&](const char* s) { return n == s; }))
+          unsupported(f, k, "unknown contact element");
+      }
+      model.gear.push_back(gc);
+    }
+  }
+
+  void external_reactions(const JsbFile& f, const pugi::xml_node& x) {
+    for (pugi::xml_node c : x.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string n = c.name();
+      if (n == "property") { property_declaration(f, c); continue; }
+      if (n != "force") { unsupported(f, c, "only <force> and <property> are supported in external_reactions"); continue; }
+      JsbExternalForce e;
+      e.name = c.attribute("name").value();
+      if (e.name.empty()) jsb_fail(f, c, "a force needs a name");
+      const std::string frame = c.attribute("frame").value();
+      if (frame.empty() || frame == "BODY") e.frame = JsbForceFrame::Body;
+      else if (frame == "WIND") e.frame = JsbForceFrame::Wind;
+      else if (frame == "LOCAL") e.frame = JsbForceFrame::Local;
+      else if (frame == "INERTIAL") e.frame = JsbForceFrame::Inertial;
+      else jsb_fail(f, c, "frame must be BODY, WIND, LOCAL or INERTIAL, got '" + frame + "'");
+      const std::string base = "external_reactions/" + e.name;
+      e.magnitude_slot = tape.write(base + "/magnitude");
+      if (pugi::xml_node fn = c.child("function")) pending_functions.push_back({&f, fn, e.magnitude_slot});
+      const Vec3 dir = c.child("direction") ? jsb_triplet(f, c.child("direction")) : Vec3::Zero();
+      const char* axes[] = {"x", "y", "z"};
+      for (int k = 0; k < 3; ++k) e.direction_slots[static_cast<std::size_t>(k)] = tape.declare(base + "/" + axes[k], dir[k]);
+      if (pugi::xml_node loc = c.child("location")) e.location_B = jsb_location_B(f, loc);
+      jm.external_forces.push_back(e);
+    }
+  }
+
+  // Function bodies compiled after every declaration is known (external forces read FCS outputs).
+  struct Pending { const JsbFile* f; pugi::xml_node fn; int dst; };
+  std::vector<Pending> pending_functions;
+
+  void fcs_block(const JsbFile& f, const pugi::xml_node& block) {
+    for (pugi::xml_node c : block.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string n = c.name();
+      if (n == "property") { property_declaration(f, c); continue; }
+      if (n == "documentation" || n == "description") continue;
+      if (n != "channel") { unsupported(f, c, "expected <channel> or <property>"); continue; }
+      for (pugi::xml_node comp : c.children()) {
+        if (comp.type() != pugi::node_element) continue;
+        const std::string k = comp.name();
+        if (k == "fcs_function") { fcs_functions.push_back({&f, comp}); continue; }
+        if (k == "documentation" || k == "description") continue;
+        unsupported(f, comp, "flight-control component <" + k + "> is not supported yet (fcs_function is)");
+      }
+    }
+  }
+  struct FcsFunction { const JsbFile* f; pugi::xml_node node; };
+  std::vector<FcsFunction> fcs_functions;
+
+  void declare_fcs_outputs() {
+    for (const FcsFunction& ff : fcs_functions) {
+      const std::string name = ff.node.attribute("name").value();
+      if (name.empty()) jsb_fail(*ff.f, ff.node, "a component needs a name");
+      tape.write(name.find('/') == std::string::npos ? "fcs/" + name : name);
+      for (pugi::xml_node o : ff.node.children("output")) tape.write(jsb_text(o));
+    }
+  }
+
+  void compile_fcs() {
+    for (const FcsFunction& ff : fcs_functions) {
+      const JsbFile& f = *ff.f;
+      const std::string name = ff.node.attribute("name").value();
+      const int dst = tape.write(name.find('/') == std::string::npos ? "fcs/" + name : name);
+      const pugi::xml_node fn = ff.node.child("function");
+      if (!fn) jsb_fail(f, ff.node, "an fcs_function needs a <function>");
+      tape.function(f, fn, dst);
+      if (pugi::xml_node clip = ff.node.child("clipto")) {
+        if (std::string(clip.attribute("type").value()) == "cyclic") unsupported(f, clip, "cyclic clipping is not supported yet");
+        auto bound = [&](const char* which) {
+          const pugi::xml_node b = clip.child(which);
+          if (!b) jsb_fail(f, clip, std::string("missing <") + which + ">");
+          const std::string t = jsb_text(b);
+          char* end = nullptr;
+          const double v = std::strtod(t.c_str(), &end);
+          if (!t.empty() && *end == '\0') return tape.constant(v);
+          return tape.read(t.front() == '-' ? t.substr(1) : t, f, b);  // JSBSim: a property may be negated
+        };
+        const int lo = bound("min"), hi = bound("max");
+        tape.emit(DaveProgram::Op::Clamp, dst, lo, hi);
+      }
+      for (pugi::xml_node o : ff.node.children("output")) tape.emit(DaveProgram::Op::Copy, tape.write(jsb_text(o)), dst);
+      for (pugi::xml_node c : ff.node.children()) {
+        const std::string k = c.name();
+        if (c.type() == pugi::node_element && k != "function" && k != "clipto" && k != "output" && k != "description")
+          unsupported(f, c, "unknown fcs_function element (function, clipto, output are supported)");
+      }
+    }
+  }
+
+  // <aerodynamics>: its functions, then LIFT (so that aero/cl-squared is this instant's), then the
+  // other axes in file order.
+  struct Axis { std::string name; const JsbFile* f; pugi::xml_node node; };
+  std::vector<Axis> axes;
+  std::vector<FcsFunction> aero_functions;
+  const JsbFile* aero_file = nullptr;
+  pugi::xml_node aero_node;
+
+  void aerodynamics(const JsbFile& f, const pugi::xml_node& a) {
+    aero_file = &f;
+    aero_node = a;
+    for (pugi::xml_node c : a.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string n = c.name();
+      if (n == "axis") axes.push_back({c.attribute("name").value(), &f, c});
+      else if (n == "function") aero_functions.push_back({&f, c});
+      else if (n == "property") property_declaration(f, c);
+      else if (n == "alphalimits" || n == "hysteresis_limits")
+        notice(f, c, "read but not used: fdmkit has no impending-stall or stall-hysteresis properties for JSBSim aircraft yet");
+      else if (n == "documentation" || n == "description") continue;
+      else unsupported(f, c, "unknown aerodynamics element; supported: axis, function, property");
+    }
+    for (const FcsFunction& ff : aero_functions) {
+      const std::string name = ff.node.attribute("name").value();
+      if (name.empty()) jsb_fail(*ff.f, ff.node, "an aerodynamics function needs a name");
+      tape.write(name);
+    }
+    for (const Axis& ax : axes)
+      for (pugi::xml_node fn : ax.node.children("function"))
+        if (!std::string(fn.attribute("name").value()).empty()) tape.write(fn.attribute("name").value());
+  }
+
+  void compile_aero() {
+    for (const FcsFunction& ff : aero_functions) tape.function(*ff.f, ff.node, tape.write(ff.node.attribute("name").value()));
+    const char* force_wind[] = {"DRAG", "SIDE", "LIFT"};
+    const char* force_body[] = {"X", "Y", "Z"};
+    const char* moments[] = {"ROLL", "PITCH", "YAW"};
+    bool wind = false, body = false;
+    for (const Axis& ax : axes) {
+      if (ax.name == "DRAG" || ax.name == "LIFT" || (ax.name == "SIDE" && !body)) wind = true;
+      if (ax.name == "X" || ax.name == "Y" || ax.name == "Z") body = true;
+    }
+    if (wind && body) jsb_fail(*aero_file, aero_node, "axes mix the wind (DRAG, SIDE, LIFT) and body (X, Y, Z) systems");
+    jm.force_axes = body ? JsbForceAxes::Body : JsbForceAxes::Wind;
+    auto compile_axis = [&](const Axis& ax, int& sum_slot) {
+      const std::string frame = ax.node.attribute("frame").value();
+      const bool is_moment = ax.name == "ROLL" || ax.name == "PITCH" || ax.name == "YAW";
+      if (!frame.empty()) {
+        if (frame == "STABILITY") (is_moment ? void(jm.moment_axes = JsbMomentAxes::Stability) : void(jm.force_axes = JsbForceAxes::Stability));
+        else if (frame == "WIND" && is_moment) jm.moment_axes = JsbMomentAxes::Wind;
+        else if (frame != "BODY" || !is_moment) unsupported(*ax.f, ax.node, "axis frame '" + frame + "' is not supported here");
+      }
+      if (sum_slot < 0) sum_slot = tape.declare("aero/axis-sum/" + ax.name, 0.0);
+      int acc = tape.constant(0.0);
+      for (pugi::xml_node fn : ax.node.children()) {
+        if (fn.type() != pugi::node_element) continue;
+        const std::string k = fn.name();
+        if (k == "documentation" || k == "description") continue;
+        if (k != "function") { unsupported(*ax.f, fn, "an axis holds <function>s"); continue; }
+        const std::string name = fn.attribute("name").value();
+        const int dst = name.empty() ? tape.temp() : tape.write(name);
+        tape.function(*ax.f, fn, dst);
+        acc = tape.emit(DaveProgram::Op::Add, -1, acc, dst);
+      }
+      tape.emit(DaveProgram::Op::Add, sum_slot, acc, tape.constant(0.0));
+    };
+    auto index_of = [](const char* const* names, const std::string& n) {
+      for (int k = 0; k < 3; ++k) if (n == names[k]) return k;
+      return -1;
+    };
+    for (const Axis& ax : axes)
+      if (ax.name == "LIFT") compile_axis(ax, jm.force_slots[2]);
+    // aero/cl-squared: JSBSim's lift coefficient squared, skipped below 1 psf of dynamic pressure.
+    if (jm.force_slots[2] >= 0 || tape.find("aero/cl-squared") >= 0) {
+      const int clsq = tape.declare("aero/cl-squared", 0.0);
+      if (jm.force_slots[2] >= 0) {
+        const JsbFile& f = *aero_file;
+        const int qbar = tape.read("aero/qbar-psf", f, aero_node), qa = tape.read("aero/qbar-area", f, aero_node);
+        const int c = tape.emit(DaveProgram::Op::Gt, -1, qbar, tape.constant(1.0));
+        const int jump = tape.emit_jump_if_false(c);
+        const int cl = tape.emit(DaveProgram::Op::JDiv, -1, jm.force_slots[2], qa);
+        tape.emit(DaveProgram::Op::Mul, clsq, cl, cl);
+        tape.patch_jump(jump);
+      }
+    }
+    for (const Axis& ax : axes) {
+      if (ax.name == "LIFT") continue;
+      int k = index_of(force_wind, ax.name);
+      if (k < 0) k = index_of(force_body, ax.name);
+      if (k >= 0) { compile_axis(ax, jm.force_slots[static_cast<std::size_t>(k)]); continue; }
+      k = index_of(moments, ax.name);
+      if (k >= 0) { compile_axis(ax, jm.moment_slots[static_cast<std::size_t>(k)]); continue; }
+      unsupported(*ax.f, ax.node, "axis name must be DRAG, SIDE, LIFT, X, Y, Z, ROLL, PITCH or YAW, got '" + ax.name + "'");
+    }
+  }
+
+  std::string system_path(const JsbFile& f, const pugi::xml_node& n, const std::string& file) {
+    for (const fs::path& p : {fs::path(aircraft_dir) / "Systems" / (file + ".xml"), fs::path(out.root) / "systems" / (file + ".xml"),
+                              fs::path(aircraft_dir) / "Systems" / file, fs::path(out.root) / "systems" / file})
+      if (fs::is_regular_file(p)) return p.string();
+    jsb_fail(f, n, "system file '" + file + "' not found in " + (fs::path(aircraft_dir) / "Systems").string() + " or " +
+                       (fs::path(out.root) / "systems").string());
+  }
+
+  void read(const std::string& path) {
+    docs.push_back(load_jsbsim_xml(path));
+    const JsbDocument& d = *docs.back();
+    const JsbFile& f = d.file;
+    const pugi::xml_node root = d.doc.document_element();
+    if (std::strcmp(root.name(), "fdm_config") != 0)
+      jsb_fail(f, root, "expected a JSBSim aircraft (<fdm_config>), found <" + std::string(root.name()) + ">");
+    model.name = root.attribute("name").value();
+    model.source_file = path;
+    declare_fcs_builtins(tape);
+    tape.declare("simulation/dt", 0.0);
+    for (const auto& [name, value] : opts.declare) tape.declare(name, value);
+    for (const auto& r : opts.reads) tape.read_at(r.name, r.file, r.line);
+    bool have_metrics = false, have_mass = false;
+    for (pugi::xml_node c : root.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string n = c.name();
+      if (n == "fileheader") continue;
+      if (n == "metrics") { metrics(f, c); have_metrics = true; }
+      else if (n == "mass_balance") { mass_balance(f, c); have_mass = true; }
+      else if (n == "ground_reactions") ground_reactions(f, c);
+      else if (n == "external_reactions") external_reactions(f, c);
+      else if (n == "propulsion") {
+        for (pugi::xml_node e : c.children())
+          if (e.type() == pugi::node_element) unsupported(f, e, "propulsion (engines, thrusters, tanks) is not supported yet");
+      } else if (n == "system") {
+        if (c.attribute("file")) {
+          const std::string sp = system_path(f, c, c.attribute("file").value());
+          docs.push_back(load_jsbsim_xml(sp));
+          const JsbDocument& sd = *docs.back();
+          fcs_block(sd.file, sd.doc.document_element());
+        } else {
+          fcs_block(f, c);
+        }
+      } else if (n == "autopilot" || n == "flight_control") {
+        if (c.attribute("file")) unsupported(f, c, "a flight_control or autopilot in its own file is not supported yet");
+        fcs_block(f, c);
+      } else if (n == "aerodynamics") aerodynamics(f, c);
+      else if (n == "output") notice(f, c, "JSBSim output directives are not followed: fdmkit writes its own CSV (fdmkit run --out)");
+      else unsupported(f, c, "unknown fdm_config element; supported: fileheader, metrics, mass_balance, ground_reactions, "
+                             "external_reactions, propulsion, system, autopilot, flight_control, aerodynamics, output");
+    }
+    if (!have_metrics) jsb_fail(f, root, "missing <metrics>");
+    if (!have_mass) jsb_fail(f, root, "missing <mass_balance>");
+    declare_fcs_outputs();
+    compile_aero();
+    for (const Pending& p : pending_functions) tape.function(*p.f, p.fn, p.dst);
+    // External force magnitudes belong to the aerodynamics range (evaluated per derivative).
+    jm.aero_end = tape.here();
+    compile_fcs();
+    jm.fcs_end = tape.here();
+    tape.check_reads();
+    jm.reads_alpha_dot = tape.reads(JsbSource::AlphaDotRadSec);
+    jm.sources = tape.sources();
+    jm.program = tape.finish(jm.names, jm.defaults);
+    auto slot = [&](const char* p) { return tape.find(p); };
+    jm.outputs.elevator_pos_rad = slot("fcs/elevator-pos-rad");
+    jm.outputs.left_aileron_pos_rad = slot("fcs/left-aileron-pos-rad");
+    jm.outputs.rudder_pos_rad = slot("fcs/rudder-pos-rad");
+    jm.outputs.flap_pos_deg = slot("fcs/flap-pos-deg");
+    model.aero.uses_alpha_dot = jm.reads_alpha_dot;
+    model.jsbsim = std::make_shared<JsbsimModel>(std::move(jm));
+    assign_state_layout(model);
+  }
+};
+
+}  // namespace
+
+int JsbsimModel::slot_of(const std::string& property) const {
+  const std::string key = JsbsimTape::normalise(property);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == key) return static_cast<int>(i);
+  return -1;
+}
+
+std::string find_jsbsim_root(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::absolute(fs::path(path), ec).parent_path();
+  for (; !p.empty(); p = p.parent_path()) {
+    if (fs::is_directory(p / "aircraft")) return p.string();
+    if (p == p.parent_path()) break;
+  }
+  return "";
+}
+
+bool is_jsbsim_file(const std::string& path, const char* root_element) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  // The first element that is not a declaration, a processing instruction or a comment.
+  for (std::size_t i = head.find('<'); i != std::string::npos; i = head.find('<', i + 1)) {
+    if (head.compare(i, 2, "<?") == 0 || head.compare(i, 2, "<!") == 0) continue;
+    const std::string tag = root_element;
+    return head.compare(i + 1, tag.size(), tag) == 0 &&
+           (i + 1 + tag.size() >= head.size() || std::strchr(" \t\r\n>/", head[i + 1 + tag.size()]));
+  }
+  return false;
+}
+
+JsbsimAircraft load_jsbsim_aircraft(const std::string& path, const JsbsimLoadOptions& options) {
+  JsbsimAircraft out;
+  out.root = options.root.empty() ? find_jsbsim_root(path) : options.root;
+  Reader r{options, out, fs::path(path).parent_path().string(), {}, {}, {}, {}};
+  r.read(path);
+  out.model = std::make_shared<AircraftModel>(std::move(r.model));
+  return out;
+}
+
+}  // namespace fdmkit

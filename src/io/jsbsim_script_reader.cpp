@@ -1,0 +1,319 @@
+// <runscript> and <initialize> files (JSBSimScript.xsd; JSBSim's FGScript, FGCondition and
+// FGInitialCondition::Load_v1 say what each element means).
+#include "fdmkit/io/jsbsim_script_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "fdmkit/io/error.hpp"
+#include "fdmkit/io/jsbsim_aircraft.hpp"
+#include "jsbsim_xml.hpp"
+
+namespace fdmkit {
+namespace fs = std::filesystem;
+namespace {
+
+using Op = DaveProgram::Op;
+
+bool parse_op(const std::string& s, Op& op) {
+  struct { const char* a; const char* b; Op op; } const ops[] = {
+      {"==", "eq", Op::Eq}, {"!=", "ne", Op::Ne}, {">", "gt", Op::Gt}, {">=", "ge", Op::Ge},
+      {"<", "lt", Op::Lt}, {"<=", "le", Op::Le}};
+  std::string l = s;
+  for (char& c : l) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const auto& o : ops)
+    if (l == o.a || l == o.b) { op = o.op; return true; }
+  return false;
+}
+
+bool as_number(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && *end == '\0' && std::isfinite(v);
+}
+
+// A condition's tests before the aircraft is known: names are resolved to slots afterwards.
+struct RawTest { std::string lhs, op, rhs; int line; };
+struct RawCondition { bool any = false; std::vector<RawTest> tests; std::vector<RawCondition> groups; };
+
+RawCondition read_condition(const JsbFile& f, const pugi::xml_node& c) {
+  RawCondition rc;
+  const std::string logic = c.attribute("logic").value();
+  if (logic == "OR" || logic == "or") rc.any = true;
+  else if (!logic.empty() && logic != "AND" && logic != "and") jsb_fail(f, c, "logic must be AND or OR, got '" + logic + "'");
+  // Each text line is "property op value-or-property" (FGCondition).
+  std::string text;
+  for (pugi::xml_node t : c.children())
+    if (t.type() == pugi::node_pcdata) text += std::string(t.value()) + "\n";
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    RawTest t;
+    t.line = f.line_of(c);
+    if (!(ls >> t.lhs)) continue;
+    std::string extra;
+    if (!(ls >> t.op >> t.rhs) || (ls >> extra)) jsb_fail(f, c, "a test is 'property operator value', got '" + line + "'");
+    Op op;
+    if (!parse_op(t.op, op)) jsb_fail(f, c, "unknown comparison '" + t.op + "' (==, !=, >, >=, <, <=, eq, ne, gt, ge, lt, le)");
+    rc.tests.push_back(t);
+  }
+  for (pugi::xml_node g : c.children("condition")) rc.groups.push_back(read_condition(f, g));
+  if (rc.tests.empty() && rc.groups.empty()) jsb_fail(f, c, "an empty condition");
+  return rc;
+}
+
+void collect_reads(const RawCondition& c, const std::string& file, std::vector<JsbsimLoadOptions::Read>& reads) {
+  for (const RawTest& t : c.tests) {
+    reads.push_back({t.lhs, file, t.line});
+    double v;
+    if (!as_number(t.rhs, v)) reads.push_back({t.rhs, file, t.line});
+  }
+  for (const RawCondition& g : c.groups) collect_reads(g, file, reads);
+}
+
+JsbCondition resolve(const RawCondition& rc, const JsbsimModel& jm) {
+  JsbCondition c;
+  c.any = rc.any;
+  for (const RawTest& t : rc.tests) {
+    JsbTest jt;
+    jt.text = t.lhs + " " + t.op + " " + t.rhs;
+    parse_op(t.op, jt.op);
+    jt.lhs = jm.slot_of(t.lhs);
+    if (!as_number(t.rhs, jt.rhs_value)) jt.rhs = jm.slot_of(t.rhs);
+    c.tests.push_back(jt);
+  }
+  for (const RawCondition& g : rc.groups) c.groups.push_back(resolve(g, jm));
+  return c;
+}
+
+// Geodetic latitude of the point with geocentric latitude `gc` at height h above the ellipsoid.
+double geodetic_from_geocentric(double gc, double h, const Ellipsoid& e) {
+  double lat = gc;
+  for (int i = 0; i < 20; ++i) {
+    const double s = std::sin(lat);
+    const double N = e.a / std::sqrt(1.0 - e.e2() * s * s);
+    lat = std::atan(std::tan(gc) * (N + h) / (N * (1.0 - e.e2()) + h));
+  }
+  return lat;
+}
+
+}  // namespace
+
+InitialCondition load_jsbsim_initialize(const std::string& path, const EarthModel& earth, double terrain_alt_m) {
+  const auto doc = load_jsbsim_xml(path);
+  const JsbFile& f = doc->file;
+  const pugi::xml_node root = doc->doc.document_element();
+  if (std::strcmp(root.name(), "initialize") != 0) jsb_fail(f, root, "expected <initialize>");
+  if (std::string(root.attribute("version").value()) == "2.0")
+    jsb_fail(f, root, "initialisation files of version 2.0 are not supported yet (version 1 files are)");
+  static const char* known[] = {"latitude", "longitude", "altitude", "altitudeAGL", "altitudeMSL", "elevation", "phi", "theta", "psi",
+                                "ubody", "vbody", "wbody", "vnorth", "veast", "vdown", "vt", "vc", "mach", "alpha", "beta", "gamma"};
+  for (pugi::xml_node c : root.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string n = c.name();
+    if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; }))
+      jsb_fail(f, c, "initial condition <" + n + "> is not supported yet; supported: latitude, longitude, altitude, altitudeAGL, "
+                     "altitudeMSL, elevation, phi, theta, psi, ubody, vbody, wbody, vnorth, veast, vdown, vt, vc, mach, alpha, beta, gamma");
+  }
+  auto num = [&](const char* k, JsbDim d, const char* unit, double fallback) { return jsb_child_number(f, root, k, d, unit, fallback); };
+  InitialCondition ic;
+  const double elevation = num("elevation", JsbDim::Length, "FT", terrain_alt_m);
+  double alt = elevation;
+  if (root.child("altitude")) alt = elevation + num("altitude", JsbDim::Length, "FT", 0.0);  // above the ground
+  else if (root.child("altitudeAGL")) alt = elevation + num("altitudeAGL", JsbDim::Length, "FT", 0.0);
+  else if (root.child("altitudeMSL")) alt = num("altitudeMSL", JsbDim::Length, "FT", 0.0);
+  ic.position.alt = alt;
+  ic.position.lon = num("longitude", JsbDim::Angle, "RAD", 0.0);
+  const double lat = num("latitude", JsbDim::Angle, "RAD", 0.0);
+  if (std::abs(lat) > 0.5 * M_PI) jsb_fail(f, root.child("latitude"), "latitude outside -90..90 deg");
+  const std::string lat_type = root.child("latitude").attribute("type").value();
+  // JSBSim reads a latitude as geocentric unless it says type="geod".
+  ic.position.lat = (lat_type == "geod" || lat_type == "geodetic") ? lat : geodetic_from_geocentric(lat, alt, earth.ellipsoid);
+  const double alpha = num("alpha", JsbDim::Angle, "DEG", 0.0), beta = num("beta", JsbDim::Angle, "DEG", 0.0);
+  ic.attitude_N.phi = num("phi", JsbDim::Angle, "RAD", 0.0);
+  ic.attitude_N.psi = num("psi", JsbDim::Angle, "RAD", 0.0);
+  ic.attitude_N.theta = num("theta", JsbDim::Angle, "RAD", 0.0);
+  if (root.child("gamma") && !root.child("theta")) {
+    // Wings level: theta = alpha + gamma (JSBSim's initial condition solves the general case).
+    if (ic.attitude_N.phi != 0.0) jsb_fail(f, root.child("gamma"), "gamma with a bank angle is not supported yet");
+    ic.attitude_N.theta = alpha + num("gamma", JsbDim::Angle, "DEG", 0.0);
+  }
+  const Mat3 R_NB = quat_from_euler(ic.attitude_N).toRotationMatrix();
+  // Speeds: body (Earth-relative, no wind here), NED, or an airspeed along alpha and beta.
+  Vec3 uvw(num("ubody", JsbDim::Speed, "FT/SEC", 0.0), num("vbody", JsbDim::Speed, "FT/SEC", 0.0),
+           num("wbody", JsbDim::Speed, "FT/SEC", 0.0));
+  ic.v_EB_N = R_NB * uvw;
+  if (root.child("vnorth") || root.child("veast") || root.child("vdown"))
+    ic.v_EB_N = Vec3(num("vnorth", JsbDim::Speed, "FT/SEC", 0.0), num("veast", JsbDim::Speed, "FT/SEC", 0.0),
+                     num("vdown", JsbDim::Speed, "FT/SEC", 0.0));
+  double vt = -1.0;
+  if (root.child("vt")) vt = num("vt", JsbDim::Speed, "KTS", 0.0);
+  if (root.child("mach") || root.child("vc")) {
+    Atmosphere atm;
+    const AtmosphereSample s = atm.at_geometric(alt);
+    if (root.child("mach")) vt = jsb_number(f, root.child("mach"), JsbDim::None, nullptr) * s.sound_speed;
+    else jsb_fail(f, root.child("vc"), "a calibrated airspeed initial condition is not supported yet (vt and mach are)");
+  }
+  if (vt >= 0.0) ic.v_EB_N = R_NB * (vt * Vec3(std::cos(alpha) * std::cos(beta), std::sin(beta), std::sin(alpha) * std::cos(beta)));
+  ic.w_B = Vec3::Zero();
+  ic.rates_frame = RatesFrame::Earth;  // JSBSim's initial body rates relative to the Earth: zero
+  return ic;
+}
+
+JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptions& options) {
+  const auto doc = load_jsbsim_xml(path);
+  const JsbFile& f = doc->file;
+  const pugi::xml_node root = doc->doc.document_element();
+  if (std::strcmp(root.name(), "runscript") != 0) jsb_fail(f, root, "expected a JSBSim script (<runscript>)");
+  JsbsimScript s;
+  s.file = path;
+  s.name = root.attribute("name").value();
+  s.description = jsb_text(root.child("description"));
+  s.root = options.root.empty() ? find_jsbsim_root(path) : options.root;
+  if (s.root.empty()) jsb_fail(f, root, "no JSBSim root (a folder holding aircraft/) above the script; give --jsbsim-root");
+  const pugi::xml_node use = root.child("use");
+  if (!use || !use.attribute("aircraft")) jsb_fail(f, root, "missing <use aircraft=... initialize=...>");
+  const std::string aircraft = use.attribute("aircraft").value();
+  const pugi::xml_node run = root.child("run");
+  if (!run) jsb_fail(f, root, "missing <run>");
+  s.start_s = run.attribute("start").as_double(0.0);
+  s.end_s = run.attribute("end").as_double(0.0);
+  const double dt = run.attribute("dt").as_double(0.0);
+  if (!(dt > 0.0)) jsb_fail(f, run, "dt must be > 0");
+  if (!(s.end_s > s.start_s)) jsb_fail(f, run, "end must be after start");
+  if (s.start_s != 0.0) jsb_fail(f, run, "a start time other than 0 is not supported yet");
+  for (pugi::xml_node c : root.children()) {
+    const std::string n = c.name();
+    if (c.type() == pugi::node_element && n != "use" && n != "run" && n != "description")
+      jsb_fail(f, c, "unknown runscript element; supported: use, run, description");
+  }
+
+  // The script's properties, events and what they read, before the aircraft is compiled.
+  JsbsimLoadOptions lo;
+  lo.root = s.root;
+  lo.allow_unsupported = options.allow_unsupported;
+  struct RawSet { std::string name; JsbSet set; pugi::xml_node node; };
+  struct RawEvent { JsbEvent ev; RawCondition cond; std::vector<RawSet> sets; std::vector<std::pair<std::string, std::string>> notify; };
+  std::vector<RawEvent> raw;
+  for (pugi::xml_node c : run.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string n = c.name();
+    if (n == "property") {
+      lo.declare.emplace_back(jsb_text(c), c.attribute("value").as_double(0.0));
+      continue;
+    }
+    if (n != "event") jsb_fail(f, c, "unknown run element; supported: property, event");
+    RawEvent re;
+    re.ev.name = c.attribute("name").value();
+    re.ev.line = f.line_of(c);
+    re.ev.persistent = std::string(c.attribute("persistent").value()) == "true";
+    re.ev.continuous = std::string(c.attribute("continuous").value()) == "true";
+    re.ev.description = jsb_text(c.child("description"));
+    for (pugi::xml_node e : c.children()) {
+      if (e.type() != pugi::node_element) continue;
+      const std::string k = e.name();
+      if (k == "description") continue;
+      if (k == "condition") re.cond = read_condition(f, e);
+      else if (k == "delay") re.ev.delay = jsb_number(f, e, JsbDim::None, nullptr);
+      else if (k == "notify") {
+        re.ev.notify = true;
+        if (std::string(e.attribute("format").value()) == "kml") s.notices.push_back(f.path + ":" + std::to_string(f.line_of(e)) + ": notify format kml is printed as text");
+        for (pugi::xml_node p : e.children("property")) {
+          re.notify.emplace_back(p.attribute("caption").value(), jsb_text(p));
+          lo.reads.push_back({jsb_text(p), f.path, f.line_of(p)});
+        }
+        if (e.child("description")) re.ev.description = jsb_text(e.child("description"));
+      } else if (k == "set") {
+        RawSet rs;
+        rs.node = e;
+        rs.name = jsbsim_normalise(e.attribute("name").value());
+        if (rs.name.empty()) jsb_fail(f, e, "a set needs a name");
+        if (e.child("function")) jsb_fail(f, e, "a set with a <function> value is not supported yet");
+        if (!e.attribute("value")) jsb_fail(f, e, "a set needs a value");
+        rs.set.value = e.attribute("value").as_double();
+        const std::string action = e.attribute("action").value();
+        if (action.empty() || action == "FG_STEP") rs.set.action = JsbAction::Step;
+        else if (action == "FG_RAMP") rs.set.action = JsbAction::Ramp;
+        else if (action == "FG_EXP") rs.set.action = JsbAction::Exp;
+        else jsb_fail(f, e, "action must be FG_STEP, FG_RAMP or FG_EXP, got '" + action + "'");
+        const std::string type = e.attribute("type").value();
+        if (type.empty() || type == "FG_VALUE") rs.set.type = JsbSetType::Value;
+        else if (type == "FG_DELTA") rs.set.type = JsbSetType::Delta;
+        else if (type == "FG_BOOL") rs.set.type = JsbSetType::Bool;
+        else jsb_fail(f, e, "type must be FG_VALUE, FG_DELTA or FG_BOOL, got '" + type + "'");
+        rs.set.tc = e.attribute("tc").as_double(0.0);
+        if (rs.set.action != JsbAction::Step && !(rs.set.tc > 0.0)) jsb_fail(f, e, "a ramp or an exponential needs tc > 0");
+        re.sets.push_back(rs);
+      } else {
+        jsb_fail(f, e, "unknown event element; supported: condition, delay, set, notify, description");
+      }
+    }
+    if (re.cond.tests.empty() && re.cond.groups.empty()) jsb_fail(f, c, "an event needs a <condition>");
+    collect_reads(re.cond, f.path, lo.reads);
+    raw.push_back(std::move(re));
+  }
+
+  // Settings of the run itself, or of what fdmkit does its own way.
+  auto target_of = [&](const std::string& name, const pugi::xml_node& at) {
+    if (name == "simulation/terminate") return JsbTarget::Terminate;
+    if (name.rfind("simulation/integrator/", 0) == 0) {
+      s.notices.push_back(f.path + ":" + std::to_string(f.line_of(at)) + ": " + name +
+                          " not followed: fdmkit integrates every state with one method (rk4 unless --integrator says otherwise) at the script's dt");
+      return JsbTarget::Ignored;
+    }
+    if (name == "simulation/do_simple_trim") jsb_fail(f, at, "simulation/do_simple_trim is not supported yet");
+    return JsbTarget::Property;
+  };
+  for (const auto& [name, value] : lo.declare) target_of(jsbsim_normalise(name), run);
+
+  const fs::path dir = fs::path(s.root) / "aircraft" / aircraft;
+  const fs::path aircraft_file = dir / (aircraft + ".xml");
+  if (!fs::is_regular_file(aircraft_file)) jsb_fail(f, use, "aircraft file not found: " + aircraft_file.string());
+  JsbsimAircraft ac = load_jsbsim_aircraft(aircraft_file.string(), lo);
+  s.notices.insert(s.notices.end(), ac.notices.begin(), ac.notices.end());
+  const JsbsimModel& jm = *ac.model->jsbsim;
+
+  for (RawEvent& re : raw) {
+    re.ev.condition = resolve(re.cond, jm);
+    for (RawSet& rs : re.sets) {
+      rs.set.name = rs.name;
+      rs.set.target = target_of(rs.name, rs.node);
+      if (rs.set.target == JsbTarget::Property) {
+        rs.set.slot = jm.slot_of(rs.name);
+        if (rs.set.slot < 0) jsb_fail(f, rs.node, "no property '" + rs.name + "' in aircraft '" + aircraft + "' (JSBSim stops here too)");
+      }
+      re.ev.sets.push_back(rs.set);
+    }
+    for (const auto& [caption, prop] : re.notify) re.ev.notify_properties.push_back({caption.empty() ? prop : caption, jm.slot_of(prop)});
+    s.events.push_back(std::move(re.ev));
+  }
+
+  // The scenario: JSBSim's Earth (WGS-84, rotating, J2 with JSBSim's coefficient), US 1976.
+  Scenario& sc = s.scenario;
+  sc.name = s.name;
+  sc.source_file = path;
+  sc.aircraft_file = aircraft_file.string();
+  sc.aircraft = ac.model;
+  sc.env.earth.shape = EarthShape::Ellipsoid;
+  sc.env.earth.gravity = GravityModel::J2;
+  sc.env.earth.rotating = true;
+  sc.env.earth.j2 = 1.0826266836e-3;  // JSBSim's FGInertial
+  sc.ground_alt_msl = 0.0;
+  sc.dt = dt;
+  sc.duration = s.end_s - s.start_s;
+  sc.integrator = IntegratorKind::RK4;
+  if (use.attribute("initialize")) {
+    const fs::path init = dir / (std::string(use.attribute("initialize").value()) + ".xml");
+    if (!fs::is_regular_file(init)) jsb_fail(f, use, "initialisation file not found: " + init.string());
+    sc.initial = load_jsbsim_initialize(init.string(), sc.env.earth, sc.ground_alt_msl);
+  }
+  sc.output.file = options.out_csv;
+  sc.output.rate_hz = options.output_rate_hz;
+  return s;
+}
+
+}  // namespace fdmkit

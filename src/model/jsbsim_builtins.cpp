@@ -1,0 +1,89 @@
+// The JSBSim built-in properties fdmkit computes itself, by their (normalised) names. Each is
+// given in JSBSim's unit and sign (src/dynamics/jsbsim_eval.cpp computes them); a property not
+// in this table is an ordinary property of the aircraft's files.
+#include <cstdlib>
+#include <string>
+#include <unordered_map>
+
+#include "fdmkit/model/jsbsim_model.hpp"
+
+namespace fdmkit {
+namespace {
+
+const std::unordered_map<std::string, JsbSource>& table() {
+  using S = JsbSource;
+  static const std::unordered_map<std::string, JsbSource> t = {
+      {"aero/qbar-psf", S::QbarPsf}, {"aero/qbar-area", S::QbarAreaLbs}, {"aero/alpha-rad", S::AlphaRad},
+      {"aero/alpha-deg", S::AlphaDeg}, {"aero/beta-rad", S::BetaRad}, {"aero/beta-deg", S::BetaDeg},
+      {"aero/mag-beta-rad", S::MagBetaRad}, {"aero/alphadot-rad_sec", S::AlphaDotRadSec},
+      {"aero/bi2vel", S::Bi2Vel}, {"aero/ci2vel", S::Ci2Vel},
+      {"velocities/vt-fps", S::VtFps}, {"velocities/vtrue-kts", S::VtrueKts}, {"velocities/vc-kts", S::VcKts},
+      {"velocities/vc-fps", S::VcFps}, {"velocities/mach", S::Mach}, {"velocities/u-aero-fps", S::UAeroFps},
+      {"velocities/v-aero-fps", S::VAeroFps}, {"velocities/w-aero-fps", S::WAeroFps},
+      {"velocities/p-aero-rad_sec", S::PAeroRadSec}, {"velocities/q-aero-rad_sec", S::QAeroRadSec},
+      {"velocities/r-aero-rad_sec", S::RAeroRadSec}, {"velocities/u-fps", S::UFps}, {"velocities/v-fps", S::VFps},
+      {"velocities/w-fps", S::WFps}, {"velocities/p-rad_sec", S::PRadSec}, {"velocities/q-rad_sec", S::QRadSec},
+      {"velocities/r-rad_sec", S::RRadSec}, {"velocities/pi-rad_sec", S::PiRadSec},
+      {"velocities/qi-rad_sec", S::QiRadSec}, {"velocities/ri-rad_sec", S::RiRadSec},
+      {"velocities/v-north-fps", S::VNorthFps}, {"velocities/v-east-fps", S::VEastFps},
+      {"velocities/v-down-fps", S::VDownFps}, {"velocities/h-dot-fps", S::HDotFps}, {"velocities/vg-fps", S::VgFps},
+      {"velocities/eci-x-fps", S::EciXFps}, {"velocities/eci-y-fps", S::EciYFps}, {"velocities/eci-z-fps", S::EciZFps},
+      {"velocities/eci-velocity-mag-fps", S::EciMagFps},
+      {"position/h-sl-ft", S::HSlFt}, {"position/h-sl-meters", S::HSlMeters}, {"position/h-agl-ft", S::HAglFt},
+      {"position/lat-geod-deg", S::LatGeodDeg}, {"position/lat-geod-rad", S::LatGeodRad},
+      {"position/lat-gc-deg", S::LatGcDeg}, {"position/lat-gc-rad", S::LatGcRad},
+      {"position/long-gc-deg", S::LongGcDeg}, {"position/long-gc-rad", S::LongGcRad},
+      {"position/radius-to-vehicle-ft", S::RadiusFt},
+      {"attitude/phi-rad", S::PhiRad}, {"attitude/theta-rad", S::ThetaRad}, {"attitude/psi-rad", S::PsiRad},
+      {"attitude/roll-rad", S::PhiRad}, {"attitude/pitch-rad", S::ThetaRad}, {"attitude/heading-true-rad", S::PsiRad},
+      {"attitude/phi-deg", S::PhiDeg}, {"attitude/theta-deg", S::ThetaDeg}, {"attitude/psi-deg", S::PsiDeg},
+      {"flight-path/gamma-rad", S::GammaRad}, {"flight-path/gamma-deg", S::GammaDeg},
+      {"atmosphere/rho-slugs_ft3", S::RhoSlugsFt3}, {"atmosphere/T-R", S::TemperatureR},
+      {"atmosphere/P-psf", S::PressurePsf}, {"atmosphere/a-fps", S::SoundSpeedFps},
+      {"inertia/weight-lbs", S::WeightLbs}, {"inertia/mass-slugs", S::MassSlugs},
+      {"simulation/sim-time-sec", S::SimTimeSec},
+      {"forces/fbx-aero-lbs", S::FbxAeroLbs}, {"forces/fby-aero-lbs", S::FbyAeroLbs}, {"forces/fbz-aero-lbs", S::FbzAeroLbs},
+      {"moments/l-aero-lbsft", S::LAeroLbsft}, {"moments/m-aero-lbsft", S::MAeroLbsft}, {"moments/n-aero-lbsft", S::NAeroLbsft},
+      {"forces/fbx-prop-lbs", S::FbxPropLbs}, {"forces/fbx-gear-lbs", S::FbxGearLbs}, {"forces/fbz-gear-lbs", S::FbzGearLbs},
+      {"inertia/cg-x-in", S::CgXIn},
+  };
+  return t;
+}
+
+}  // namespace
+
+std::string jsbsim_normalise(std::string name) {
+  const auto b = name.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  name = name.substr(b, name.find_last_not_of(" \t\r\n") - b + 1);
+  if (!name.empty() && name.front() == '/') name.erase(0, 1);
+  for (std::size_t p; (p = name.find("[0]")) != std::string::npos;) name.erase(p, 3);
+  return name;
+}
+
+bool jsbsim_builtin(const std::string& name, JsbSource& source, int& index) {
+  if (auto it = table().find(name); it != table().end()) {
+    source = it->second;
+    index = 0;
+    return true;
+  }
+  // contact/unit[i]/WOW, gear/unit[i]/WOW, .../compression-ft (unit without an index is unit[0]).
+  for (const char* prefix : {"contact/unit", "gear/unit"}) {
+    const std::string p = prefix;
+    if (name.rfind(p, 0) != 0) continue;
+    std::size_t at = p.size();
+    index = 0;
+    if (at < name.size() && name[at] == '[') {
+      char* end = nullptr;
+      index = static_cast<int>(std::strtol(name.c_str() + at + 1, &end, 10));
+      if (*end != ']') return false;
+      at = static_cast<std::size_t>(end - name.c_str()) + 1;
+    }
+    const std::string leaf = name.substr(at);
+    if (leaf == "/WOW") { source = JsbSource::ContactWow; return true; }
+    if (leaf == "/compression-ft") { source = JsbSource::ContactCompressionFt; return true; }
+  }
+  return false;
+}
+
+}  // namespace fdmkit

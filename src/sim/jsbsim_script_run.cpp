@@ -1,0 +1,168 @@
+// Flying a JSBSim script: JSBSim's FGScript::RunScript between steps, on the held properties.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "fdmkit/sim/csv_recorder.hpp"
+#include "fdmkit/sim/jsbsim_script.hpp"
+#include "fdmkit/sim/output_channels.hpp"
+
+namespace fdmkit {
+namespace {
+
+bool holds(const JsbCondition& c, const double* v) {
+  auto test = [&](const JsbTest& t) {
+    const double rhs = t.rhs >= 0 ? v[t.rhs] : t.rhs_value;
+    return dave_apply(t.op, v[t.lhs], rhs) != 0.0;
+  };
+  if (c.any) {
+    for (const JsbTest& t : c.tests) if (test(t)) return true;
+    for (const JsbCondition& g : c.groups) if (holds(g, v)) return true;
+    return false;
+  }
+  for (const JsbTest& t : c.tests) if (!test(t)) return false;
+  for (const JsbCondition& g : c.groups) if (!holds(g, v)) return false;
+  return true;
+}
+
+// An event's run-time memory (FGScript's per-event flags and per-setting transitions).
+struct EventState {
+  bool triggered = false, notified = false;
+  double start_time = 0.0;
+  std::vector<double> original, target;
+  std::vector<bool> transiting;
+};
+
+class ScriptRunner {
+ public:
+  ScriptRunner(const JsbsimScript& s, bool quiet) : s_(s), quiet_(quiet), state_(s.events.size()) {
+    for (std::size_t i = 0; i < s.events.size(); ++i) {
+      const std::size_t n = s.events[i].sets.size();
+      state_[i].original.assign(n, 0.0);
+      state_[i].target.assign(n, 0.0);
+      state_[i].transiting.assign(n, false);
+    }
+  }
+  bool terminate() const { return terminate_; }
+
+  // Returns whether any property changed (the flight-control functions then run again).
+  bool run(double t, double* v) {
+    bool changed = false;
+    for (std::size_t i = 0; i < s_.events.size(); ++i) {
+      const JsbEvent& e = s_.events[i];
+      EventState& es = state_[i];
+      if (holds(e.condition, v)) {
+        if (!es.triggered) {
+          for (std::size_t k = 0; k < e.sets.size(); ++k) {
+            const JsbSet& set = e.sets[k];
+            es.original[k] = set.slot >= 0 ? v[set.slot] : 0.0;
+            es.target[k] = set.type == JsbSetType::Delta ? es.original[k] + set.value : set.value;
+            es.transiting[k] = true;
+          }
+          es.start_time = t + e.delay;
+        }
+        es.triggered = true;
+      } else if (e.persistent || e.continuous) {
+        es.triggered = false;
+        es.notified = false;
+      }
+      if (!(t >= es.start_time && es.triggered)) continue;
+      for (std::size_t k = 0; k < e.sets.size(); ++k) {
+        if (!es.transiting[k]) continue;
+        const JsbSet& set = e.sets[k];
+        const double span = es.target[k] - es.original[k];
+        const double elapsed = t - es.start_time;
+        double value = es.target[k];
+        switch (set.action) {
+          case JsbAction::Step:
+            if (!e.continuous) es.transiting[k] = false;
+            break;
+          case JsbAction::Ramp:
+            if (elapsed <= set.tc) value = elapsed / set.tc * span + es.original[k];
+            else if (!e.continuous) es.transiting[k] = false;
+            break;
+          case JsbAction::Exp: value = (1.0 - std::exp(-elapsed / set.tc)) * span + es.original[k]; break;
+        }
+        switch (set.target) {
+          case JsbTarget::Property:
+            if (v[set.slot] != value) changed = true;
+            v[set.slot] = value;
+            break;
+          case JsbTarget::Terminate: terminate_ = terminate_ || value != 0.0; break;
+          case JsbTarget::Ignored: break;
+        }
+      }
+      if (e.notify && !es.notified) {
+        if (!quiet_) {
+          std::printf("\n%s (event %zu) executed at time: %g\n", e.name.c_str(), i, t);
+          if (!e.description.empty()) std::printf("    %s\n", e.description.c_str());
+          for (const JsbNotify& n : e.notify_properties)
+            std::printf("    %s = %.10g\n", n.caption.c_str(), n.slot >= 0 ? v[n.slot] : 0.0);
+        }
+        es.notified = true;
+      }
+    }
+    return changed;
+  }
+
+ private:
+  const JsbsimScript& s_;
+  bool quiet_;
+  std::vector<EventState> state_;
+  bool terminate_ = false;
+};
+
+}  // namespace
+
+RunSummary run_jsbsim_script(const JsbsimScript& script, const JsbsimRunOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Scenario& sc = script.scenario;
+  Simulation sim(sc);
+  const AircraftModel& model = *sc.aircraft;
+  RunSummary r;
+  OutputSpec out = sc.output;
+  if (!options.jsbsim_properties.empty()) {
+    for (const Channel& c : model_channels(model)) out.columns.push_back(c.name);
+    out.columns.insert(out.columns.end(), options.jsbsim_properties.begin(), options.jsbsim_properties.end());
+  }
+  std::optional<CsvRecorder> recorder;
+  if (!out.file.empty()) {
+    recorder.emplace(out, sc.source_file, sim, sc.sensors);
+    r.csv_path = out.file;
+  }
+  ScriptRunner runner(script, options.quiet);
+  const auto n_steps = static_cast<std::int64_t>(std::llround(sc.duration / sc.dt));
+  // JSBSim's frame: the script's events at the frame's time, then the flight-control system, then
+  // the dynamics; its output at the frame's time carries the events' settings.
+  auto events = [&] {
+    double* v = sim.discrete_values().data() + model.layout.jsbsim_properties;
+    if (runner.run(sim.time(), v)) sim.refresh_discrete();
+  };
+  events();
+  if (recorder) recorder->record(sim);
+  while (sim.steps() < n_steps && !runner.terminate()) {
+    r.status = sim.step();
+    if (r.status == StepStatus::NonFiniteState) break;
+    events();
+    if (recorder) recorder->record(sim);
+    if (r.status != StepStatus::Ok) break;
+  }
+  r.end_time_s = sim.time();
+  r.steps = static_cast<long>(sim.steps());
+  r.clamped_lookups = sim.workspace().clamped_lookups;
+  const Evaluation evf = sim.evaluate_now();
+  r.final_position = evf.geodetic;
+  r.final_tas_mps = evf.air.tas;
+  r.last_finite_time_s = r.end_time_s;
+  if (recorder) {
+    r.rows = recorder->rows();
+    recorder.reset();
+    r.sidecar_path = sidecar_path(out.file);
+  }
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!r.sidecar_path.empty()) write_sidecar(sc, r, r.sidecar_path);
+  return r;
+}
+
+}  // namespace fdmkit
