@@ -39,7 +39,8 @@ _NATIVE = ("Aircraft", "Scenario", "Simulation", "SimulationState", "SimulationB
            "ControlHandle", "StepStatus", "ModelError", "load_aircraft", "load_scenario", "read_toml",
            "to_toml", "channels", "control_names", "run_scenario", "status_text", "status_name",
            "TrimError", "TrimFailure", "TrimResult", "LinearModel", "TransferFunction", "Mode",
-           "PerformanceModel", "trim", "linearize", "linear_output_names", "modes", "stability")
+           "PerformanceModel", "trim", "linearize", "linear_output_names", "modes", "stability",
+           "compare")
 
 if _fdmkit is not None:
     from ._fdmkit import (Aircraft, ChannelSet, ControlHandle, ModelError, Scenario,  # noqa: F401
@@ -49,6 +50,7 @@ if _fdmkit is not None:
     from ._fdmkit import (LinearModel, Mode, PerformanceModel, TransferFunction,  # noqa: F401
                           TrimError, TrimFailure, TrimResult, linear_output_names, linearize, modes,
                           stability, trim)
+    from ._fdmkit import compare  # noqa: F401
     __version__ = _fdmkit.__version__
 else:
     __version__ = "unknown (native module not built)"
@@ -57,7 +59,7 @@ from .batch import BatchResult, simulate_batch  # noqa: E402,F401
 from .vecenv import VecEnv  # noqa: E402,F401
 
 _SUBMODULES = ("plot", "montecarlo", "dispersions", "batch", "vecenv", "perf", "perf_plots",
-               "stability_plot")
+               "stability_plot", "compare_plot")
 __all__ = list(_NATIVE) + ["BatchResult", "simulate_batch", "VecEnv", "native"]
 
 

@@ -90,5 +90,6 @@ void bind_simulation(py::module_& m);
 void bind_batch(py::module_& m);
 void bind_analysis(py::module_& m);
 void bind_performance(py::module_& m);
+void bind_compare(py::module_& m);
 
 }  // namespace fdmkit::python

@@ -47,4 +47,5 @@ PYBIND11_MODULE(_fdmkit, m) {
   fdmkit::python::bind_batch(m);
   fdmkit::python::bind_analysis(m);
   fdmkit::python::bind_performance(m);
+  fdmkit::python::bind_compare(m);
 }
