@@ -1,5 +1,6 @@
 """The plot of `fdmkit compare --plot F.png`: per compared channel, the reference with its
-tolerance band shaded, the run resampled at the reference's times, and the worst sample marked.
+tolerance band shaded and the run resampled at the reference's times, then their difference
+against the band, the worst sample circled.
 
     python3 -m fdmkit.compare_plot COMPARE.json --out F.png
 
@@ -24,38 +25,53 @@ REF = "#1f3b73"
 
 
 def plot(result, out=None, columns=2):
-    """Draws the comparison `result` (a dict as fdmkit.compare returns with series); returns the Figure."""
+    """Draws the comparison `result` (a dict as fdmkit.compare returns with series); returns the Figure.
+
+    Per channel two panels: the values (reference, its band shaded, the run) and, below, the
+    difference run - reference (wrapped for angles) against +-band, where small differences show.
+    """
     channels = [c for c in result["channels"] if c.get("series")]
     if not channels:
         raise ValueError("the comparison holds no series to plot (run fdmkit compare with --plot)")
     n = len(channels)
     cols = min(columns, n)
     rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(6.0 * cols, 2.6 * rows), squeeze=False, sharex=True)
-    for ax, c in zip(axes.flat, channels):
+    fig, axes = plt.subplots(2 * rows, cols, figsize=(6.0 * cols, 3.4 * rows), squeeze=False, sharex=True,
+                             gridspec_kw={"height_ratios": [2, 1] * rows})
+    for i, c in enumerate(channels):
+        top, bottom = axes[2 * (i // cols), i % cols], axes[2 * (i // cols) + 1, i % cols]
         s = c["series"]
         t = np.asarray(s["time_s"], float)
         ref = np.asarray(s["reference"], float)
         band = np.asarray(s["band"], float)
-        run = np.asarray(s["run"], float)
+        diff = np.asarray(s["run"], float) - ref
         period = c.get("wrap_period", 0.0)
-        if period:  # draw the run on the reference's side of the wrap
-            run = ref + (np.remainder(run - ref + period / 2, period) - period / 2)
-        ax.fill_between(t, ref - band, ref + band, color=REF, alpha=0.15, lw=0, label="band")
-        ax.plot(t, ref, color=REF, lw=1.2, label="reference")
-        ax.plot(t, run, color=RUN, lw=1.0, ls="--", label="run")
+        if period:  # the difference as compared, and the run drawn on the reference's side of the wrap
+            diff = np.remainder(diff + period / 2, period) - period / 2
+        top.fill_between(t, ref - band, ref + band, color=REF, alpha=0.15, lw=0, label="band")
+        top.plot(t, ref, color=REF, lw=1.2, label="reference")
+        top.plot(t, ref + diff, color=RUN, lw=1.0, ls="--", label="run")
+        bottom.fill_between(t, -band, band, color=REF, alpha=0.15, lw=0)
+        bottom.axhline(0.0, color=REF, lw=0.6)
+        bottom.plot(t, diff, color=RUN, lw=1.0)
         if c["samples"] > 0 and c["worst_excess"] > 0:
-            ax.plot([c["worst_time_s"]], [c["worst_run"]], "o", color=RUN, ms=5, mfc="none")
+            k = int(np.argmin(np.abs(t - c["worst_time_s"])))
+            top.plot([t[k]], [ref[k] + diff[k]], "o", color=RUN, ms=5, mfc="none")
+            bottom.plot([t[k]], [diff[k]], "o", color=RUN, ms=5, mfc="none")
         verdict = "pass" if c["pass"] else f"FAIL ({c['outside']} outside)"
-        ax.set_title(f"{c['channel']}: {verdict}, max |diff| {c['max_abs_diff']:.4g}", fontsize=9,
-                     color="black" if c["pass"] else RUN)
-        ax.set_ylabel(label(c["channel"]), fontsize=8)
-        ax.grid(True, lw=0.3)
-    for ax in list(axes.flat)[n:]:
-        ax.set_visible(False)
+        top.set_title(f"{c['channel']}: {verdict}, max |diff| {c['max_abs_diff']:.4g}", fontsize=9,
+                      color="black" if c["pass"] else RUN)
+        top.set_ylabel(label(c["channel"]), fontsize=8)
+        bottom.set_ylabel("run − ref", fontsize=8)
+        for ax in (top, bottom):
+            ax.grid(True, lw=0.3)
+            ax.tick_params(labelsize=7)
+    for i in range(n, rows * cols):
+        axes[2 * (i // cols), i % cols].set_visible(False)
+        axes[2 * (i // cols) + 1, i % cols].set_visible(False)
     for ax in axes[-1]:
         ax.set_xlabel("Time (s)")
-    axes.flat[0].legend(fontsize=7, loc="best")
+    axes[0, 0].legend(fontsize=7, loc="best")
     fig.suptitle(f"{result['run']} against {result['reference']}: {result['verdict']}", fontsize=10)
     fig.tight_layout()
     if out:

@@ -238,35 +238,43 @@ CompareResult compare_tables(const CsvTable& run, const CsvTable& ref, const Com
     run_used.insert(rc);
     ref_used.insert(fc);
   }
-  // Then every run column whose channel (by the table or its own name) the reference has too.
+  // Then every run column whose channel (by the table or its own name) the reference has too:
+  // first the columns of the same name on both sides, then those the table relates (so a run
+  // with both tas_mps and a JSBSim velocities/vtrue-kts column compares the latter with the
+  // reference's vtrue-kts).
   std::vector<Canonical> ref_canon;
   for (const auto& n : ref.names) ref_canon.push_back(canonical(n, map.builtin));
-  for (std::size_t rc = 0; rc < run.names.size(); ++rc) {
-    if (run_used.count(static_cast<int>(rc))) continue;
-    const Canonical a = canonical(run.names[rc], map.builtin);
-    if (a.channel == "time_s" || names_used.count(a.channel)) continue;
-    for (std::size_t fc = 0; fc < ref.names.size(); ++fc) {
-      if (ref_used.count(static_cast<int>(fc)) || ref_canon[fc].channel != a.channel) continue;
-      Pairing q;
-      q.run_col = static_cast<int>(rc);
-      q.ref_col = static_cast<int>(fc);
-      q.r.channel = a.channel;
-      q.r.run_column = run.names[rc];
-      q.r.reference_column = ref.names[fc];
-      // The same name on both sides is a match by name even when the table knows it (mach).
-      q.r.matched_by = strip_prefix(run.names[rc]) == strip_prefix(ref.names[fc]) ? "name" : "builtin";
-      q.r.run_scale = a.scale;
-      q.r.run_offset = a.offset;
-      q.r.reference_scale = ref_canon[fc].scale;
-      q.r.reference_offset = ref_canon[fc].offset;
-      q.r.period = angle_period_of(a.channel);
-      pairs.push_back(q);
-      names_used.insert(a.channel);
-      run_used.insert(static_cast<int>(rc));
-      ref_used.insert(static_cast<int>(fc));
-      break;
+  for (const bool same_name : {true, false}) {
+    for (std::size_t rc = 0; rc < run.names.size(); ++rc) {
+      if (run_used.count(static_cast<int>(rc))) continue;
+      const Canonical a = canonical(run.names[rc], map.builtin);
+      if (a.channel == "time_s" || names_used.count(a.channel)) continue;
+      for (std::size_t fc = 0; fc < ref.names.size(); ++fc) {
+        if (ref_used.count(static_cast<int>(fc)) || ref_canon[fc].channel != a.channel) continue;
+        const bool same = strip_prefix(run.names[rc]) == strip_prefix(ref.names[fc]);
+        if (same_name && !same) continue;
+        Pairing q;
+        q.run_col = static_cast<int>(rc);
+        q.ref_col = static_cast<int>(fc);
+        q.r.channel = a.channel;
+        q.r.run_column = run.names[rc];
+        q.r.reference_column = ref.names[fc];
+        q.r.matched_by = same ? "name" : "builtin";  // the same name is a match by name even if the table knows it
+        q.r.run_scale = a.scale;
+        q.r.run_offset = a.offset;
+        q.r.reference_scale = ref_canon[fc].scale;
+        q.r.reference_offset = ref_canon[fc].offset;
+        q.r.period = angle_period_of(a.channel);
+        pairs.push_back(q);
+        names_used.insert(a.channel);
+        run_used.insert(static_cast<int>(rc));
+        ref_used.insert(static_cast<int>(fc));
+        break;
+      }
     }
   }
+  // In the run's column order, as a reader of the run expects them.
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pairing& a, const Pairing& b) { return a.run_col < b.run_col; });
   std::vector<std::string> paired;
   for (const auto& p : pairs) paired.push_back(p.r.channel);
   // Exclusions and --channels name paired channels; a name that is none is a typo.

@@ -4,7 +4,9 @@
 // the knot and the pound).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 #include <string>
@@ -14,6 +16,7 @@
 #include "fdmkit/analysis/compare.hpp"
 #include "fdmkit/io/csv_table.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/sim/output_channels.hpp"
 #include "support/bundled_files.hpp"
 
 namespace fdmkit {
@@ -329,6 +332,79 @@ TEST(CompareBadInput, MapErrorsNameTheMapFileAndPair) {
                                                                  "reference_unit = \"kts\"\n")); })
                 .find("cannot convert kts (speed) to m (length)"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace fdmkit
+
+namespace fdmkit {
+namespace {
+
+// The columns of JSBSim's own output and of the NESC files that the table leaves out on purpose
+// (docs/compare.md says why); every other column of the published files must be in the table.
+const std::vector<std::string> kLeftOut = {
+    "velocities/p-rad_sec", "velocities/q-rad_sec", "velocities/r-rad_sec", "velocities/vc-kts",
+    "position/h-agl-ft", "inertia/cg-x-in", "fcs/left-aileron-pos-rad",
+    "eiPosition_ft_X", "eiPosition_ft_Y", "eiPosition_ft_Z", "eiVelocity_ft_s_X", "eiVelocity_ft_s_Y", "eiVelocity_ft_s_Z"};
+
+std::vector<std::string> published_csvs() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  const fs::path ref = FDMKIT_REFERENCE_DIR;
+  if (fs::exists(ref / "jsbsim" / "out"))
+    for (const auto& f : fs::directory_iterator(ref / "jsbsim" / "out")) out.push_back(f.path().string());
+  if (fs::exists(ref / "nesc" / "cases"))
+    for (const auto& d : fs::directory_iterator(ref / "nesc" / "cases"))
+      for (const auto& f : fs::directory_iterator(d.path()))
+        if (f.path().extension() == ".csv") out.push_back(f.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(CompareNames, EveryBuiltinNameIsAnFdmkitChannelAndEveryPublishedColumnIsKnown) {
+  for (const auto& b : builtin_names())
+    EXPECT_TRUE(b.channel == "time_s" || is_channel_name(b.channel)) << b.name << " -> " << b.channel;
+  const auto files = published_csvs();
+  ASSERT_GE(files.size(), 13u) << "JSBSim's out/*.csv and the NESC cases in " << FDMKIT_REFERENCE_DIR;
+  for (const auto& f : files) {
+    std::string header = testing::read_text(f);
+    header = header.substr(0, header.find('\n'));
+    const auto t = parse_csv_table(header + "\n", f);
+    for (std::string n : t.names) {
+      if (n == "Time") continue;
+      if (n.rfind("/fdm/jsbsim/", 0) == 0) n = n.substr(12);
+      const bool known = std::any_of(builtin_names().begin(), builtin_names().end(), [&](const auto& b) { return b.name == n; });
+      const bool left_out = std::find(kLeftOut.begin(), kLeftOut.end(), n) != kLeftOut.end();
+      EXPECT_TRUE(known || left_out) << f << ": column " << n;
+    }
+  }
+}
+
+TEST(CompareNames, AJsbsimOutputAgainstItselfPairsEveryColumnByName) {
+  const std::string f = std::string(FDMKIT_REFERENCE_DIR) + "/jsbsim/out/c1723.csv";
+  ASSERT_TRUE(std::filesystem::exists(f)) << f;
+  const auto r = compare_files(f, f, {});
+  EXPECT_TRUE(r.pass);
+  const auto t = read_csv_table(f);
+  EXPECT_EQ(r.channels.size(), t.names.size() - 2);  // Time and simulation/sim-time-sec are the time
+  EXPECT_EQ(r.channels.front().channel, "lat_deg");
+  for (const auto& c : r.channels) {
+    EXPECT_EQ(c.matched_by, "name") << c.channel;
+    EXPECT_EQ(c.samples, 2001) << c.channel;
+    EXPECT_EQ(c.max_abs_diff, 0.0) << c.channel;
+  }
+}
+
+TEST(CompareNames, ARunsJsbsimPropertyColumnPairsWithTheSameNameFirst) {
+  // A run with tas_mps and a --jsbsim-properties column velocities/vtrue-kts, against JSBSim.
+  const std::string run = "time_s,tas_mps,velocities/vtrue-kts\n0,50,100\n1,50,100\n";
+  const std::string ref = "Time,/fdm/jsbsim/velocities/vtrue-kts\n0,100\n1,100\n";
+  const auto r = compare_tables(parse_csv_table(run, "run.csv"), parse_csv_table(ref, "ref.csv"), {});
+  ASSERT_EQ(r.channels.size(), 1u);
+  EXPECT_EQ(r.channels[0].run_column, "velocities/vtrue-kts");
+  EXPECT_EQ(r.channels[0].matched_by, "name");
+  EXPECT_DOUBLE_EQ(r.channels[0].max_abs_diff, 0.0);
+  EXPECT_EQ(r.run_unpaired, std::vector<std::string>{"tas_mps"});
 }
 
 }  // namespace
