@@ -20,6 +20,7 @@ seeds_for() {
     fuzz_daveml) find "$ref"/nesc/models -name '*.dml' ;;
     fuzz_control_datagram) ls "$src"/fuzz/seeds/control_datagram/* ;;
     fuzz_wind_csv) ls "$src"/fuzz/seeds/wind_csv/* ;;
+    fuzz_compare_csv) ls "$src"/fuzz/seeds/compare_csv/* ;;
   esac 2>/dev/null
 }
 

@@ -95,10 +95,10 @@ struct RunSeries {
     const auto above = std::upper_bound(ts.begin(), ts.end(), time) - ts.begin();
     const std::size_t k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(above - 1, 0, std::ptrdiff_t(ts.size()) - 2));
     const double a = v[k], b = v[k + 1];
-    if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<double>::quiet_NaN();
     const double f = (time - ts[k]) / (ts[k + 1] - ts[k]);
-    if (f <= 0.0) return a;
+    if (f <= 0.0) return a;  // on a row: its value, whatever its neighbour holds
     if (f >= 1.0) return b;
+    if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<double>::quiet_NaN();
     return a + wrap(b - a, period) * f;
   }
 };
@@ -135,16 +135,24 @@ struct Pairing {
 
 void compute(ChannelResult& r, const CsvTable& run, int run_tc, int run_col, const CsvTable& ref, int ref_tc,
              int ref_col, double start, double end, bool keep_series) {
+  // A finite number can overflow on conversion (1e308 ft/s): refused like a written infinity.
+  const auto convert = [&](const CsvTable& t, int col, std::size_t row, double scale, double offset) {
+    const double x = t.columns[static_cast<std::size_t>(col)][row];
+    const double y = x * scale + offset;
+    if (!std::isnan(x) && !std::isfinite(y))
+      throw ModelError(t.path, t.lines[row], t.names[static_cast<std::size_t>(col)],
+                       fmt::format("{} is out of range in {}'s unit (x {})", x, r.channel, scale));
+    return y;
+  };
   RunSeries rs{&run.columns[static_cast<std::size_t>(run_tc)], {}, r.period};
-  for (double x : run.columns[static_cast<std::size_t>(run_col)]) rs.v.push_back(x * r.run_scale + r.run_offset);
+  for (std::size_t k = 0; k < run.rows(); ++k) rs.v.push_back(convert(run, run_col, k, r.run_scale, r.run_offset));
   const auto& tr = ref.columns[static_cast<std::size_t>(ref_tc)];
-  const auto& vr = ref.columns[static_cast<std::size_t>(ref_col)];
   double sum2 = 0.0, sum = 0.0;
   r.worst_excess = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < tr.size(); ++i) {
     const double t = tr[i];
     if (t < start || t > end) continue;
-    const double y = vr[i] * r.reference_scale + r.reference_offset;
+    const double y = convert(ref, ref_col, i, r.reference_scale, r.reference_offset);
     const double x = rs.at(t);
     if (std::isnan(y) || std::isnan(x)) {
       ++r.gaps;
@@ -308,7 +316,9 @@ CompareResult compare_tables(const CsvTable& run, const CsvTable& ref, const Com
   std::vector<std::string> known = paired;
   for (const auto& n : run.names) known.push_back(canonical(n, map.builtin).channel);
   for (const auto& c : ref_canon) known.push_back(c.channel);
-  for (const auto& [name, entry] : opt.tolerances.channels) {
+  for (const auto& item : opt.tolerances.channels) {
+    const std::string& name = item.first;  // (not a structured binding: clang 14 cannot capture one)
+    const ToleranceEntry& entry = item.second;
     if (std::find(known.begin(), known.end(), name) == known.end())
       throw ModelError(opt.tolerances.file, entry.line, "channel." + name,
                        "no channel '" + name + "' in either file" + did_you_mean(name, known) +

@@ -230,6 +230,20 @@ TEST(Compare, EmptyCellsAreGapsNotSamples) {
   EXPECT_EQ(r.channels[0].gaps, 1);
 }
 
+TEST(Compare, ARunRowAtAReferenceTimeCountsEvenBesideAGap) {
+  // At t = 0 the run has a value (its next row is a gap): compared; at t = 0.5 it has none.
+  const auto r = compare_text("time_s,mach\n0,0.5\n1,\n", "time_s,mach\n0,0.5\n0.5,0.5\n");
+  EXPECT_EQ(r.channels[0].samples, 1);
+  EXPECT_EQ(r.channels[0].gaps, 1);
+}
+
+TEST(Compare, AValueThatOverflowsOnConversionIsBadInput) {
+  const std::string run = "time_s,psi_deg\n0,1\n1,1\n";
+  const std::string ref = "time_s,/fdm/jsbsim/attitude/psi-rad\n0,1e307\n1,0\n";
+  EXPECT_EQ(error_of([&] { compare_text(run, ref); }).substr(0, 63),
+            "ref.csv:2: key '/fdm/jsbsim/attitude/psi-rad': 1e+307 is out of");
+}
+
 TEST(Compare, AMapPairsColumnsByScaleOrUnitAndOverridesTheTable) {
   TempDir dir("compare_map");
   const std::string run = "time_s,alt_msl_m,tas_mps\n0,30.48,10\n1,30.48,10\n";
