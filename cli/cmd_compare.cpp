@@ -2,6 +2,7 @@
 // [--channels a,b] [--plot F.png] [--json]`: a run against a reference channel by channel, each
 // held to its tolerance band; exit status 0 when every channel is in its band, 1 when one is not,
 // 2 for bad input. Method and file formats: docs/compare.md.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -63,8 +64,15 @@ void print_report(const CompareResult& r) {
                c.max_abs_diff, c.max_abs_diff_time_s, c.rms_diff, band, c.worst_excess, c.worst_time_s,
                c.pass ? "pass" : (c.samples == 0 ? "FAIL (no samples)" : fmt::format("FAIL ({} outside)", c.outside)));
   }
-  if (!r.run_unpaired.empty()) fmt::print("  not compared (run): {}\n", fmt::join(r.run_unpaired, ", "));
-  if (!r.reference_unpaired.empty()) fmt::print("  not compared (reference): {}\n", fmt::join(r.reference_unpaired, ", "));
+  // An fdmkit run has some 90 columns: the first few here, all of them in --json.
+  const auto some = [](const std::vector<std::string>& v) {
+    std::vector<std::string> head(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(v.size(), 10)));
+    return fmt::format("{}{}", fmt::join(head, ", "), v.size() > head.size() ? ", ..." : "");
+  };
+  if (!r.run_unpaired.empty())
+    fmt::print("  not compared, {} run columns: {}\n", r.run_unpaired.size(), some(r.run_unpaired));
+  if (!r.reference_unpaired.empty())
+    fmt::print("  not compared, {} reference columns: {}\n", r.reference_unpaired.size(), some(r.reference_unpaired));
   if (!r.tolerances_unused.empty())
     fmt::print("  tolerances for channels not compared: {}\n", fmt::join(r.tolerances_unused, ", "));
   fmt::print("verdict: {} ({} of {} channels in band)\n", r.pass ? "pass" : "FAIL",
