@@ -4,8 +4,10 @@
     PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--quick]
 
 1. one Aerosonde from Python: steps/s with the loop in Python (step(1)) and with run();
-2. simulate_batch on 1000 Aerosondes with 1 and 2 threads (aircraft-steps/s);
-3. a Monte Carlo campaign on the LocalCluster (flights/s), 2 worker processes.
+2. simulate_batch, 1000 aircraft x 1000 steps with 1 and 2 threads (aircraft-steps/s), the
+   Aerosonde and the NESC sphere (WGS-84, J2), against the goals of 3 M and 8 M on 2 threads;
+3. fdmkit.VecEnv, 256 Aerosondes, 4 steps per action (env-steps/s, goal 500 k);
+4. a Monte Carlo campaign on the LocalCluster (flights/s), 2 worker processes.
 """
 import argparse
 import os
@@ -18,6 +20,7 @@ import fdmkit
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CRUISE = os.path.join(ROOT, "scenarios/aerosonde_cruise.toml")
+SPHERE = os.path.join(ROOT, "scenarios/nesc/atmos_06.toml")
 SPHERE_CAMPAIGN = os.path.join(ROOT, "campaigns/sphere_impact.toml")
 
 
@@ -31,6 +34,11 @@ def best_of(k, fn):
         c1 = os.times()
         best = min(best, (time.perf_counter() - t0, (c1.user - c0.user) + (c1.system - c0.system)))
     return best
+
+
+def rate(count, seconds):
+    """count / seconds, or nan when the clock did not move (os.times ticks at 10 ms)."""
+    return count / seconds if seconds > 0 else float("nan")
 
 
 def main():
@@ -56,18 +64,36 @@ def main():
         sim.run(n * sc.dt_s)
 
     (w_loop, c_loop), (w_run, c_run) = best_of(3, python_loop), best_of(3, run_call)
-    print(f"single, loop in Python (step(1)): {n / w_loop:12,.0f} steps/s wall, {n / c_loop:12,.0f} per CPU-s")
-    print(f"single, run():                    {n / w_run:12,.0f} steps/s wall, {n / c_run:12,.0f} per CPU-s")
+    print(f"single, loop in Python (step(1)): {rate(n, w_loop):12,.0f} steps/s wall, {rate(n, c_loop):12,.0f} per CPU-s")
+    print(f"single, run():                    {rate(n, w_run):12,.0f} steps/s wall, {rate(n, c_run):12,.0f} per CPU-s")
 
     N, steps = 1000, int(1000 * scale)
     rng = np.random.default_rng(0)
-    x = np.tile(sc.initial_state(), (N, 1))
-    x[:, 2] += rng.normal(0, 5, N)
-    for threads in (1, 2):
-        w, c = best_of(2, lambda: fdmkit.simulate_batch(sc, x, steps=steps, threads=threads, record_every=20,
-                                                         channels=["alt_msl_m", "tas_mps"]))
-        print(f"simulate_batch, {N} aircraft x {steps} steps, {threads} thread(s): "
-              f"{N * steps / w:12,.0f} aircraft-steps/s wall ({w:.2f} s), {N * steps / c:12,.0f} per CPU-s")
+    for name, path, goal in (("Aerosonde", CRUISE, 3e6), ("sphere", SPHERE, 8e6)):
+        bs = fdmkit.load_scenario(path)
+        x = np.tile(bs.initial_state(), (N, 1))
+        x[:, 2] += rng.normal(0, 5, N)
+        for threads in (1, 2):
+            w, c = best_of(2, lambda: fdmkit.simulate_batch(bs, x, steps=steps, threads=threads, record_every=20,
+                                                             channels=["alt_msl_m", "tas_mps"]))
+            note = f" (goal {goal / 1e6:.0f} M on 2 threads)" if threads == 2 else ""
+            print(f"simulate_batch, {name}, {N} x {steps} steps, {threads} thread(s): "
+                  f"{rate(N * steps, w):12,.0f} aircraft-steps/s wall ({w:.2f} s), "
+                  f"{rate(N * steps, c):12,.0f} per CPU-s{note}")
+
+    n_env, k, actions = 256, 4, int(500 * scale)
+    env = fdmkit.VecEnv(CRUISE, n_env, steps_per_action=k, threads=2, max_time_s=1e9)
+    base = env.scenario.base_controls  # the trim: the aircraft flies on, no episode ends
+    a = np.tile([base[c] for c in env.action_controls], (n_env, 1))
+
+    def vecenv_loop():
+        env.reset(seed=0)
+        for _ in range(actions):
+            env.step(a)
+
+    w, c = best_of(2, vecenv_loop)
+    print(f"VecEnv, {n_env} Aerosondes, {k} steps per action, 2 threads: {rate(n_env * actions, w):12,.0f} "
+          f"env-steps/s wall, {rate(n_env * actions, c):12,.0f} per CPU-s (goal 500 k)")
 
     kw = fdmkit.montecarlo.load_campaign(SPHERE_CAMPAIGN)
     kw["n"] = int(2000 * scale)

@@ -9,13 +9,7 @@
 namespace fdmkit {
 namespace {
 
-// The trim input of a surface (added to its command), or -1.
-constexpr int trim_channel(int c) {
-  if (c == int(Control::Elevator)) return int(Control::ElevatorTrim);
-  if (c == int(Control::Aileron)) return int(Control::AileronTrim);
-  if (c == int(Control::Rudder)) return int(Control::RudderTrim);
-  return -1;
-}
+constexpr int trim_channel(int c) { return actuator_trim_channel(c); }
 
 double clamped(const AircraftModel& model, int c, double v) {
   return std::clamp(v, model.limits.lo[c], model.limits.hi[c]);
@@ -52,18 +46,28 @@ double actuator_rate(const ActuatorSpec& a, double position, double target) {
 }
 
 Controls surface_positions(const AircraftModel& model, const State& x, const Controls& commands) {
-  Controls s;
-  for (int c = 0; c < kControlCount; ++c) {
-    const int o = model.layout.actuator[c];
-    if (o < 0) {
-      s.u[c] = actuator_target(model, commands, c);
-    } else {
-      // The lag approaches a clamped target monotonically; the stops also hold a state set from
-      // outside (set_state) or an integrator's overshoot.
-      const double p = x.x[static_cast<std::size_t>(o)];
-      s.u[c] = model.enforce_control_limits ? clamped(model, c, p) : p;
+  // The usual case first, inline: limits enforced, trim inputs only on the three surfaces.
+  if (!model.enforce_control_limits) {
+    Controls s;
+    for (int c = 0; c < kControlCount; ++c) {
+      const int o = model.layout.actuator[c];
+      s.u[c] = o < 0 ? actuator_target(model, commands, c) : x.x[static_cast<std::size_t>(o)];
     }
+    return s;
   }
+  const auto& lo = model.limits.lo;
+  const auto& hi = model.limits.hi;
+  Controls s;
+  for (int c = 0; c < kControlCount; ++c) s.u[c] = commands.u[c];
+  for (int c : {int(Control::Elevator), int(Control::Aileron), int(Control::Rudder)}) {
+    const int tc = trim_channel(c);
+    s.u[c] += std::clamp(commands.u[tc], lo[tc], hi[tc]);
+  }
+  // Channels with an actuator take its position instead; the lag approaches a clamped target
+  // monotonically, and the stops also hold a state set from outside (set_state) or an
+  // integrator's overshoot.
+  for (int c : model.layout.actuated) s.u[c] = x.x[static_cast<std::size_t>(model.layout.actuator[c])];
+  for (int c = 0; c < kControlCount; ++c) s.u[c] = std::clamp(s.u[c], lo[c], hi[c]);
   return s;
 }
 

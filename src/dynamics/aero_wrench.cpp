@@ -1,4 +1,5 @@
 // Aerodynamic coefficients from the compiled term list, then force and moment about the CG.
+#include <algorithm>
 #include <cmath>
 
 #include "fdmkit/dynamics/aero_effects.hpp"
@@ -14,56 +15,42 @@ constexpr double kMinSpeedForRates = 1e-6;
 
 }  // namespace
 
-void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, double rho,
-                 double alpha_dot, const Controls& u, Workspace& ws, Evaluation& ev) {
-  if (model.daveml && model.daveml->aero) {
-    daveml_aero_wrench(model, air, alt_m, rho, u, ws, ev);
-    return;
+namespace {
+
+// One term's value for the variables `var` (its table searched from `hint`).
+double term_value(const AeroModel& aero, const AeroTerm& term, const std::array<double, kAeroVarCount>& var,
+                  std::uint32_t* hint, std::uint64_t& clamps) {
+  double value = term.scale * var[int(term.multiply_by)] * var[int(term.multiply_by2)];
+  if (term.table >= 0) {
+    const Table& table = aero.tables[static_cast<std::size_t>(term.table)];
+    std::array<double, Table::kMaxDims> in{};
+    for (int d = 0; d < table.dims(); ++d) in[d] = var[int(term.inputs[d])] * term.input_scale[d];
+    bool clamped = false;
+    value *= table.lookup(in.data(), clamped, hint);
+    if (clamped) ++clamps;
   }
+  return value;
+}
+
+// The coefficients from the term values (summed in the term list's order), ground effect, stall
+// and polar, then force and moment about the CG.
+void finish_wrench(const AircraftModel& model, const AirData& air, const Controls& u, Evaluation& ev) {
   const auto& ref = model.reference;
   const auto& aero = model.aero;
   const double V = air.tas;
   // cos and sin of alpha = atan2(w, u) from the airspeed itself (no trigonometry); at rest alpha = 0.
   const double uw = std::sqrt(air.v_AB_B.x() * air.v_AB_B.x() + air.v_AB_B.z() * air.v_AB_B.z());
   const double ca = uw > 0.0 ? air.v_AB_B.x() / uw : 1.0, sa = uw > 0.0 ? air.v_AB_B.z() / uw : 0.0;
-  const double v_rates = std::max(V, kMinSpeedForRates);
-
-  std::array<double, kAeroVarCount> var{};
-  var[int(AeroVar::One)] = 1.0;
-  var[int(AeroVar::Alpha)] = air.alpha;
-  var[int(AeroVar::Beta)] = air.beta;
-  var[int(AeroVar::AbsBeta)] = std::abs(air.beta);
-  var[int(AeroVar::Mach)] = air.mach;
-  var[int(AeroVar::AltMsl)] = alt_m;
-  var[int(AeroVar::PHat)] = air.w_AB_B.x() * ref.span / (2.0 * v_rates);
-  var[int(AeroVar::QHat)] = air.w_AB_B.y() * ref.chord / (2.0 * v_rates);
-  var[int(AeroVar::RHat)] = air.w_AB_B.z() * ref.span / (2.0 * v_rates);
-  var[int(AeroVar::AlphaDotHat)] = alpha_dot * ref.chord / (2.0 * v_rates);
-  // Surface positions (after the actuators; the elevator's already includes its trim input).
-  var[int(AeroVar::Elevator)] = u[Control::Elevator];
-  var[int(AeroVar::Aileron)] = u[Control::Aileron];
-  var[int(AeroVar::Rudder)] = u[Control::Rudder];
-  var[int(AeroVar::Flap)] = u[Control::Flap];
-  var[int(AeroVar::Speedbrake)] = u[Control::Speedbrake];
-  var[int(AeroVar::Gear)] = u[Control::Gear];
 
   auto& C = ev.coefficients;
   C.fill(0.0);
   double cl_static = 0.0;
-  for (const AeroTerm& term : aero.terms) {
-    double value = term.scale * var[int(term.multiply_by)] * var[int(term.multiply_by2)];
-    if (term.table >= 0) {
-      const Table& table = aero.tables[static_cast<std::size_t>(term.table)];
-      std::array<double, Table::kMaxDims> in{};
-      for (int d = 0; d < table.dims(); ++d) in[d] = var[int(term.inputs[d])] * term.input_scale[d];
-      bool clamped = false;
-      value *= table.lookup(in.data(), clamped);
-      if (clamped) ++ws.clamped_lookups;
-    }
+  for (std::size_t i = 0; i < aero.terms.size(); ++i) {
+    const AeroTerm& term = aero.terms[i];
     if (term.static_lift)
-      cl_static += value;
+      cl_static += ev.aero_terms[i];
     else
-      C[int(term.coef)] += value;
+      C[int(term.coef)] += ev.aero_terms[i];
   }
   // Ground effect scales the attached lift curve and the polar's induced drag.
   const GroundEffectFactors ge = aero.ground_effect.enabled
@@ -106,6 +93,65 @@ void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, d
   // Moments are given about the aerodynamic reference point; move them to the CG.
   const Vec3 arm = ref.aero_reference_point_B - cg_of(model, ev);
   ev.m_aero_B = m + arm.cross(ev.f_aero_B);
+}
+
+double alpha_dot_hat(const AircraftModel& model, const AirData& air, double alpha_dot) {
+  return alpha_dot * model.reference.chord / (2.0 * std::max(air.tas, kMinSpeedForRates));
+}
+
+}  // namespace
+
+void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, double rho,
+                 double alpha_dot, const Controls& u, Workspace& ws, Evaluation& ev) {
+  if (model.daveml && model.daveml->aero) {
+    daveml_aero_wrench(model, air, alt_m, rho, u, ws, ev);
+    return;
+  }
+  const auto& ref = model.reference;
+  const auto& aero = model.aero;
+  if (ev.aero_terms.size() != aero.terms.size()) ev.size_for(model);  // called on its own (analyses)
+  const double v_rates = std::max(air.tas, kMinSpeedForRates);
+
+  auto& var = ev.aero_vars;
+  var.fill(0.0);
+  var[int(AeroVar::One)] = 1.0;
+  var[int(AeroVar::Alpha)] = air.alpha;
+  var[int(AeroVar::Beta)] = air.beta;
+  var[int(AeroVar::AbsBeta)] = std::abs(air.beta);
+  var[int(AeroVar::Mach)] = air.mach;
+  var[int(AeroVar::AltMsl)] = alt_m;
+  var[int(AeroVar::PHat)] = air.w_AB_B.x() * ref.span / (2.0 * v_rates);
+  var[int(AeroVar::QHat)] = air.w_AB_B.y() * ref.chord / (2.0 * v_rates);
+  var[int(AeroVar::RHat)] = air.w_AB_B.z() * ref.span / (2.0 * v_rates);
+  var[int(AeroVar::AlphaDotHat)] = alpha_dot_hat(model, air, alpha_dot);
+  // Surface positions (after the actuators; the elevator's already includes its trim input).
+  var[int(AeroVar::Elevator)] = u[Control::Elevator];
+  var[int(AeroVar::Aileron)] = u[Control::Aileron];
+  var[int(AeroVar::Rudder)] = u[Control::Rudder];
+  var[int(AeroVar::Flap)] = u[Control::Flap];
+  var[int(AeroVar::Speedbrake)] = u[Control::Speedbrake];
+  var[int(AeroVar::Gear)] = u[Control::Gear];
+
+  ev.aero_alpha_dot_clamps = 0;
+  for (std::size_t i = 0; i < aero.terms.size(); ++i) {
+    const AeroTerm& term = aero.terms[i];
+    std::uint64_t& clamps = term.reads(AeroVar::AlphaDotHat) ? ev.aero_alpha_dot_clamps : ws.clamped_lookups;
+    ev.aero_terms[i] = term_value(aero, term, var, ev.aero_hints.data() + Table::kMaxDims * i, clamps);
+  }
+  ws.clamped_lookups += ev.aero_alpha_dot_clamps;
+  finish_wrench(model, air, u, ev);
+}
+
+void aero_wrench_alpha_dot(const AircraftModel& model, const AirData& air, double alpha_dot, const Controls& u,
+                           Workspace& ws, Evaluation& ev) {
+  const auto& aero = model.aero;
+  ev.aero_vars[int(AeroVar::AlphaDotHat)] = alpha_dot_hat(model, air, alpha_dot);
+  for (std::size_t i = 0; i < aero.terms.size(); ++i) {
+    const AeroTerm& term = aero.terms[i];
+    if (term.reads(AeroVar::AlphaDotHat))
+      ev.aero_terms[i] = term_value(aero, term, ev.aero_vars, ev.aero_hints.data() + Table::kMaxDims * i, ws.clamped_lookups);
+  }
+  finish_wrench(model, air, u, ev);
 }
 
 }  // namespace fdmkit

@@ -29,10 +29,29 @@ AirData air_data(const Vec3& v_AB_B, const Vec3& w_AB_B, double rho, double soun
   return a;
 }
 
+// Newton-Euler with the mass, centre of mass and inertia of this instant (fuel burns):
+//   a = F / m(t) + g,   I w_dot = M - w x (I w) - I_dot w,
+// forces and moments about the instant's CG. The I_dot term keeps d(I w)/dt = M: the fuel leaves
+// the vehicle carrying no angular momentum about the CG. Neglected (docs/aircraft-format.md,
+// "Fuel and the equations of motion"): the fuel's motion relative to the structure (sloshing,
+// transfer flow: no Coriolis or relative-momentum terms), jet damping (the exhaust's angular
+// momentum flux, of order m_dot l^2 w: ~1e-5 of the aerodynamic damping of an airliner), the
+// thrust of mass leaving the tanks (the engine's thrust already holds it) and the CG's slow drift
+// through the structure (mm/s: the state follows the CG itself).
+void newton_euler(const AircraftModel& model, const State& x, const Vec3& idot_w, Evaluation& ev) {
+  const auto& mp = ev.mass;
+  ev.a_IB_I = ev.R_IB * (ev.f_aero_B + ev.f_thrust_B + ev.gear.f_B) / mp.mass + ev.gravitation_I;
+  const Vec3 w = x.w_IB_B();
+  const Vec3 moment = ev.m_aero_B + ev.m_thrust_B + ev.gear.m_B;
+  Vec3 h_dot = moment - w.cross(mp.inertia_B * w);
+  if (!model.tanks.empty()) h_dot -= idot_w;
+  ev.w_dot_B = mp.inertia_inv_B * h_dot;
+}
+
 // Forces and accelerations for a given alpha-dot (which the alpha-dot terms need).
 void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env, const State& x,
                              const Controls& u, double t, double alpha_dot, Workspace& ws,
-                             Evaluation& ev) {
+                             Evaluation& ev, Vec3& idot_w) {
   ev.size_for(model);
   ev.mass = mass_properties(model, x);
   const Vec3 r_I = x.r_I();
@@ -73,27 +92,13 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
     const Vec3 w_EB_B = x.w_IB_B() - R_BI * omega_IE_I;
     gear_wrench(model, ev.mass.cg_B, R_NB, ev.height_agl, ev.v_EB_N, w_EB_B, us, ev.gear);
   }
-
-  // Newton-Euler with the mass, centre of mass and inertia of this instant (fuel burns):
-  //   a = F / m(t) + g,   I w_dot = M - w x (I w) - I_dot w,
-  // forces and moments about the instant's CG. The I_dot term keeps d(I w)/dt = M: the fuel leaves
-  // the vehicle carrying no angular momentum about the CG. Neglected (docs/aircraft-format.md,
-  // "Fuel and the equations of motion"): the fuel's motion relative to the structure (sloshing,
-  // transfer flow: no Coriolis or relative-momentum terms), jet damping (the exhaust's angular
-  // momentum flux, of order m_dot l^2 w: ~1e-5 of the aerodynamic damping of an airliner), the
-  // thrust of mass leaving the tanks (the engine's thrust already holds it) and the CG's slow drift
-  // through the structure (mm/s: the state follows the CG itself).
-  const auto& mp = ev.mass;
   ev.gravitation_I = env.earth.gravitation_I(r_I, t, ev.geodetic);
-  ev.a_IB_I = ev.R_IB * (ev.f_aero_B + ev.f_thrust_B + ev.gear.f_B) / mp.mass + ev.gravitation_I;
-  const Vec3 w = x.w_IB_B();
-  const Vec3 moment = ev.m_aero_B + ev.m_thrust_B + ev.gear.m_B;
-  Vec3 h_dot = moment - w.cross(mp.inertia_B * w);
+  idot_w = Vec3::Zero();
   if (!model.tanks.empty()) {
     tank_drain_rates(model, x, ev.fuel_flow_kgps.data(), ev.tank_rate_kgps.data());
-    h_dot -= inertia_rate(model, mp, ev.tank_rate_kgps.data()) * w;
+    idot_w = inertia_rate(model, ev.mass, ev.tank_rate_kgps.data()) * x.w_IB_B();
   }
-  ev.w_dot_B = mp.inertia_inv_B * h_dot;
+  newton_euler(model, x, idot_w, ev);
 }
 
 }  // namespace
@@ -102,8 +107,10 @@ void evaluate(const AircraftModel& model, const Environment& env, const State& x
               const Controls& u, double t, Workspace& ws, Evaluation& ev) {
   const State& x = ws.conform(x_in, model.layout);
   ++ws.evaluations;
-  evaluate_with_alpha_dot(model, env, x, u, t, 0.0, ws, ev);
-  if (!model.aero.uses_alpha_dot) return;
+  const std::uint64_t clamps_before = ws.clamped_lookups;
+  Vec3 idot_w;
+  evaluate_with_alpha_dot(model, env, x, u, t, 0.0, ws, ev, idot_w);
+  if (!model.aero.uses_alpha_dot || (model.daveml && model.daveml->aero)) return;  // DAVE-ML aero: no alpha-dot
   // alpha-dot from the body-axis acceleration of the first pass (air mass assumed unaccelerated),
   // then a second pass with it: exact for terms linear in alpha-dot to first order.
   const Mat3 R_BI = ev.R_IB.transpose();
@@ -115,19 +122,27 @@ void evaluate(const AircraftModel& model, const Environment& env, const State& x
   // or C_m_alphadot chatters on its gear instead of standing still.
   const double den = std::max(v.x() * v.x() + v.z() * v.z(), kMinSpeedForAlphaDot * kMinSpeedForAlphaDot);
   const double alpha_dot = (v.x() * vdot_B.z() - v.z() * vdot_B.x()) / den;
-  evaluate_with_alpha_dot(model, env, x, u, t, alpha_dot, ws, ev);
+  // The second pass: only the aero terms that read alpha-dot change (the environment, air data,
+  // control law, thrust, gear and mass do not depend on it), then the accelerations. Its table
+  // look-ups count as the full pass's did: every look-up of the first pass except the alpha-dot
+  // terms', which count again at their new value.
+  ws.clamped_lookups += ws.clamped_lookups - clamps_before - ev.aero_alpha_dot_clamps;
+  aero_wrench_alpha_dot(model, ev.air, alpha_dot, ev.surfaces, ws, ev);
+  newton_euler(model, x, idot_w, ev);
 }
 
 void Evaluation::size_for(const AircraftModel& model) {
   const std::size_t ne = model.engines.size();
   if (engine_thrust_n.size() == ne && tank_rate_kgps.size() == model.tanks.size() &&
-      gear.normal.size() == model.gear.size())
+      gear.normal.size() == model.gear.size() && aero_terms.size() == model.aero.terms.size())
     return;  // sized already: the step's case
   for (auto* v : {&engine_thrust_n, &fuel_flow_kgps, &engine_rpm, &engine_power_w, &prop_efficiency, &engine_level})
     v->resize(ne);
   tank_rate_kgps.resize(model.tanks.size());
   gear.normal.resize(model.gear.size());
   gear.compression.resize(model.gear.size());
+  aero_terms.resize(model.aero.terms.size());
+  aero_hints.resize(Table::kMaxDims * model.aero.terms.size());
 }
 
 void derivatives(const AircraftModel& model, const Environment& env, const State& x_in,

@@ -84,18 +84,23 @@ void DaveProgram::reset(double* values) const {
 
 double DaveProgram::lookup(const TableFn& t, const double* v, bool& clamped) const {
   const int nd = static_cast<int>(t.dims.size());
-  std::array<std::size_t, kMaxTableDims> lo{};
+  // Per input: the cell's lower corner (times its stride), the fraction across it, and whether it
+  // has an upper corner (not along a single breakpoint).
+  std::array<std::size_t, kMaxTableDims> lo{}, stride{};
   std::array<double, kMaxTableDims> frac{};
+  std::array<bool, kMaxTableDims> single{};
   for (int d = 0; d < nd; ++d) {
     const TableFn::Dim& dim = t.dims[static_cast<std::size_t>(d)];
     const auto& bp = dim.breakpoints;
     const std::size_t n = bp.size();
+    stride[d] = dim.stride;
     double x = v[dim.slot];
     if (x < dim.min) { x = dim.min; clamped = true; }
     if (x > dim.max) { x = dim.max; clamped = true; }
     if (n == 1) {  // constant along this input
       lo[d] = 0;
       frac[d] = 0.0;
+      single[d] = true;
       continue;
     }
     if (!(x >= bp.front()) && !dim.extrapolate_lo) {  // also catches NaN
@@ -124,12 +129,12 @@ double DaveProgram::lookup(const TableFn& t, const double* v, bool& clamped) con
     bool skip = false;
     for (int d = 0; d < nd; ++d) {
       const bool upper = (c >> d) & 1u;
-      if (upper && t.dims[static_cast<std::size_t>(d)].breakpoints.size() == 1) {
+      if (upper && single[d]) {
         skip = true;
         break;
       }
       w *= upper ? frac[d] : 1.0 - frac[d];
-      idx += (lo[d] + (upper ? 1 : 0)) * t.dims[static_cast<std::size_t>(d)].stride;
+      idx += (lo[d] + (upper ? 1 : 0)) * stride[d];
     }
     if (!skip && w != 0.0) result += w * t.values[idx];
   }

@@ -14,9 +14,10 @@ Table::Table(std::vector<std::vector<double>> breakpoints, std::vector<double> v
   }
 }
 
-double Table::lookup(const double* x, bool& clamped) const {
+double Table::lookup(const double* x, bool& clamped, std::uint32_t* hint) const {
   std::array<std::size_t, kMaxDims> lo{};
   std::array<double, kMaxDims> frac{};
+  std::array<bool, kMaxDims> single{};  // a single breakpoint: no upper corner along d
   for (int d = 0; d < dims_; ++d) {
     const auto& bp = breakpoints_[d];
     const std::size_t n = bp.size();
@@ -24,6 +25,7 @@ double Table::lookup(const double* x, bool& clamped) const {
     if (n == 1) {  // a single breakpoint: the table is constant along this input
       lo[d] = 0;
       frac[d] = 0.0;
+      single[d] = true;
       continue;
     }
     if (!(xd >= bp.front())) {  // also catches NaN, which then reads the first edge
@@ -33,9 +35,13 @@ double Table::lookup(const double* x, bool& clamped) const {
       clamped = true;
       xd = bp.back();
     }
-    const auto it = std::upper_bound(bp.begin(), bp.end(), xd);
-    std::size_t i = static_cast<std::size_t>(it - bp.begin());
-    i = std::clamp<std::size_t>(i, 1, n - 1) - 1;
+    // The cell: the last breakpoint <= xd, at most the one before the last.
+    std::size_t i = hint ? hint[d] : n;
+    if (!(i <= n - 2 && bp[i] <= xd && (i == n - 2 || xd < bp[i + 1]))) {
+      const auto it = std::upper_bound(bp.begin(), bp.end(), xd);
+      i = std::clamp<std::size_t>(static_cast<std::size_t>(it - bp.begin()), 1, n - 1) - 1;
+      if (hint) hint[d] = static_cast<std::uint32_t>(i);
+    }
     lo[d] = i;
     frac[d] = (xd - bp[i]) / (bp[i + 1] - bp[i]);
   }
@@ -48,7 +54,7 @@ double Table::lookup(const double* x, bool& clamped) const {
     bool skip = false;
     for (int d = 0; d < dims_; ++d) {
       const bool upper = (c >> d) & 1;
-      if (upper && breakpoints_[d].size() == 1) {
+      if (upper && single[d]) {
         skip = true;
         break;
       }

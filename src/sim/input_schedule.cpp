@@ -35,8 +35,10 @@ double Signal::at(double t) const {
 
 Controls InputSchedule::at(double t, const Controls& base) const {
   Controls u = base;
-  for (int c = 0; c < kControlCount; ++c)
+  for (int k = 0; k < active_count_; ++k) {
+    const int c = active_[static_cast<std::size_t>(k)];
     for (const Signal& s : channels_[c]) u.u[c] += s.at(t);
+  }
   return u;
 }
 

@@ -89,26 +89,79 @@ Simulation::Simulation(const Scenario& s)
   if (model_->daveml && model_->daveml->control)
     for (const DaveOutputBinding& o : model_->daveml->control->outputs)
       if (o.target == DaveTarget::Control) count_saturation_[static_cast<std::size_t>(o.control)] = false;
-  checkpoints_.assign(2 * kCheckpointLevels, Checkpoint{-1, state_});
+  for (int c = 0; c < kControlCount; ++c) {
+    const int tc = actuator_trim_channel(c);
+    if (count_saturation_[static_cast<std::size_t>(c)] &&
+        (inputs_.has(static_cast<Control>(c)) || (tc >= 0 && inputs_.has(static_cast<Control>(tc)))))
+      saturation_scheduled_[static_cast<std::size_t>(saturation_scheduled_count_++)] = c;
+  }
+  classify_saturation();
+  before2_ = initial_;
+  // Level k >= 1 keeps at most 2 states, and one slot is free for the next: nothing allocated later.
+  slots_.assign(2 * (kCheckpointLevels - 1) + 1, state_);
+  slot_refs_.assign(slots_.size(), 0);
+  free_slots_.reserve(slots_.size());
+  for (int i = static_cast<int>(slots_.size()) - 1; i >= 0; --i) free_slots_.push_back(i);
   take_checkpoints();
 }
 
+void Simulation::set_base_controls(const Controls& u) {
+  base_controls_ = u;
+  classify_saturation();
+}
+
+void Simulation::classify_saturation() {
+  // A channel without a scheduled input (nor one on its trim input) has its base demand all run.
+  saturation_held_count_ = 0;
+  for (int c = 0; c < kControlCount; ++c) {
+    if (!count_saturation_[static_cast<std::size_t>(c)]) continue;
+    const bool scheduled = std::find(saturation_scheduled_.begin(), saturation_scheduled_.begin() + saturation_scheduled_count_,
+                                     c) != saturation_scheduled_.begin() + saturation_scheduled_count_;
+    if (!scheduled && actuator_saturated(*model_, base_controls_, c))
+      saturation_held_[static_cast<std::size_t>(saturation_held_count_++)] = c;
+  }
+}
+
+void Simulation::unref_slot(int slot) {
+  if (slot >= 0 && --slot_refs_[static_cast<std::size_t>(slot)] == 0) free_slots_.push_back(slot);
+}
+
+void Simulation::clear_checkpoints() {
+  // Earlier states are not this run's any more.
+  before_steps_ = before2_steps_ = -1;
+  for (Checkpoint& c : checkpoints_) {
+    unref_slot(c.slot);
+    c = Checkpoint{};
+  }
+}
+
 void Simulation::take_checkpoints() {
-  // Level k at every multiple of 2^k: the previous one moves down (a swap: nothing allocated).
-  for (int k = 0; k < kCheckpointLevels; ++k) {
+  // Level 0 is state_, before_ and before2_ (kept by step()). Level k >= 1 at every multiple of
+  // 2^k: the previous one moves down; the state is copied once into a free slot all levels share.
+  if (steps_ % 2 != 0) return;
+  const int slot = free_slots_.back();
+  free_slots_.pop_back();
+  slots_[static_cast<std::size_t>(slot)] = state_;  // a copy into the same size: nothing allocated
+  for (int k = 1; k < kCheckpointLevels; ++k) {
     if (steps_ % (std::int64_t{1} << k) != 0) break;
     Checkpoint& cur = checkpoints_[static_cast<std::size_t>(2 * k)];
     Checkpoint& prev = checkpoints_[static_cast<std::size_t>(2 * k + 1)];
-    std::swap(cur, prev);
-    cur.steps = steps_;
-    cur.state = state_;
+    unref_slot(prev.slot);
+    prev = cur;
+    cur = Checkpoint{steps_, slot};
+    ++slot_refs_[static_cast<std::size_t>(slot)];
   }
 }
 
 std::vector<std::pair<std::int64_t, const State*>> Simulation::checkpoints() const {
   std::vector<std::pair<std::int64_t, const State*>> out;
+  // Level 0: the current state and the one before it; after a non-finite step (never kept),
+  // the two before it.
+  if (finite_ok_) out.emplace_back(steps_, &state_);
+  if (before_steps_ >= 0) out.emplace_back(before_steps_, &before_);
+  if (!finite_ok_ && before2_steps_ >= 0) out.emplace_back(before2_steps_, &before2_);
   for (const Checkpoint& c : checkpoints_)
-    if (c.steps >= 0 && c.steps <= steps_) out.emplace_back(c.steps, &c.state);
+    if (c.steps >= 0 && c.steps <= steps_) out.emplace_back(c.steps, &slots_[static_cast<std::size_t>(c.slot)]);
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   out.erase(std::unique(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
             out.end());
@@ -173,7 +226,7 @@ void Simulation::set_state(const State& x) {
   state_ = x;
   finite_ok_ = true;
   integrator_.reset();
-  for (Checkpoint& c : checkpoints_) c.steps = -1;  // earlier states are not this run's any more
+  clear_checkpoints();
   take_checkpoints();
 }
 
@@ -192,7 +245,7 @@ void Simulation::restore(const SimulationSnapshot& snap) {
                          std::to_string(SimulationSnapshot::kVersion));
   set_state(snap.state);
   steps_ = snap.steps;
-  for (Checkpoint& c : checkpoints_) c.steps = -1;
+  clear_checkpoints();
   take_checkpoints();
   if (turbulence_ && snap.turbulence) turbulence_state_ = *snap.turbulence;
   integrator_.reset();
@@ -206,7 +259,7 @@ void Simulation::reset() {
   ws_.evaluations = 0;
   finite_ok_ = true;
   saturated_steps_.fill(0);
-  for (Checkpoint& c : checkpoints_) c.steps = -1;
+  clear_checkpoints();
   take_checkpoints();
   if (turbulence_) turbulence_state_ = turbulence_->initial_state(turbulence_stream_);
   check_failures();
@@ -220,10 +273,18 @@ StepStatus Simulation::step() {
     derivatives(model, env_, x, inputs_.at(tt, base_controls_), tt, ws_, xdot);
   };
   // Saturation, from the commands at the step's start (counted between steps, not per stage).
-  const Controls u0 = inputs_.at(t, base_controls_);
-  for (int c = 0; c < kControlCount; ++c)
-    if (count_saturation_[static_cast<std::size_t>(c)] && actuator_saturated(model, u0, c)) ++saturated_steps_[static_cast<std::size_t>(c)];
+  for (int k = 0; k < saturation_held_count_; ++k) ++saturated_steps_[static_cast<std::size_t>(saturation_held_[static_cast<std::size_t>(k)])];
+  if (saturation_scheduled_count_ > 0) {
+    const Controls u0 = inputs_.at(t, base_controls_);
+    for (int k = 0; k < saturation_scheduled_count_; ++k) {
+      const int c = saturation_scheduled_[static_cast<std::size_t>(k)];
+      if (actuator_saturated(model, u0, c)) ++saturated_steps_[static_cast<std::size_t>(c)];
+    }
+  }
+  std::swap(before2_, before_);  // level-0 checkpoints: pointers swapped, not states copied
+  before2_steps_ = before_steps_;
   before_ = state_;  // a copy into the same size: nothing allocated
+  before_steps_ = steps_;
   integrator_.step(f, state_, t, dt_);
   state_.normalize_attitude();
   if (!model.tanks.empty()) clamp_fuel(model, before_, state_);

@@ -24,6 +24,14 @@ void settle_actuators(const AircraftModel& model, const Controls& commands, Stat
 void actuator_rates(const AircraftModel& model, const State& x, const Controls& commands,
                     StateDerivative& xdot);
 
+// The trim input added to a surface's command (elevator, aileron, rudder), or -1.
+constexpr int actuator_trim_channel(int c) {
+  if (c == int(Control::Elevator)) return int(Control::ElevatorTrim);
+  if (c == int(Control::Aileron)) return int(Control::AileronTrim);
+  if (c == int(Control::Rudder)) return int(Control::RudderTrim);
+  return -1;
+}
+
 // What the commands ask of a channel before its limits: the command, plus its trim input (clamped
 // to the trim input's own limits) for elevator, aileron and rudder.
 double actuator_demand(const AircraftModel& model, const Controls& commands, int channel);

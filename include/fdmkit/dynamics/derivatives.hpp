@@ -64,6 +64,14 @@ struct Evaluation {
   Vec3 m_thrust_B = Vec3::Zero();
   GearOutput gear{};
   std::array<double, kCoefCount> coefficients{};
+  // The aero term list of this instant (aero_wrench): each term's value and the variables they
+  // read, kept so that the alpha-dot pass re-evaluates only the terms that read alpha-dot; per
+  // term and table input the cell found last (a search hint, Table::lookup); the clamped look-ups
+  // of the alpha-dot terms at alpha-dot 0.
+  std::vector<double> aero_terms;
+  std::array<double, kAeroVarCount> aero_vars{};
+  std::vector<std::uint32_t> aero_hints;
+  std::uint64_t aero_alpha_dot_clamps = 0;
   Vec3 a_IB_I = Vec3::Zero();      // inertial acceleration of the centre of mass
   Vec3 w_dot_B = Vec3::Zero();
 
@@ -113,6 +121,13 @@ void derivatives(const AircraftModel& model, const Environment& env, const State
 // Aerodynamic force and moment about the centre of mass, body axes (also used by analyses).
 void aero_wrench(const AircraftModel& model, const AirData& air, double alt_m, double rho,
                  double alpha_dot, const Controls& u, Workspace& ws, Evaluation& ev);
+
+// The aero wrench again for another alpha-dot, after aero_wrench() filled `ev`: only the terms
+// that read alpha-dot are re-evaluated (the others keep their values), the sums and what follows
+// them (ground effect, stall, polar, force and moment) are redone. Same numbers as aero_wrench()
+// with that alpha-dot.
+void aero_wrench_alpha_dot(const AircraftModel& model, const AirData& air, double alpha_dot, const Controls& u,
+                           Workspace& ws, Evaluation& ev);
 
 // Landing-gear force and moment about the centre of mass (src/dynamics/gear_wrench.cpp). The
 // ground is the plane tangent to the ellipsoid at ground altitude below the CG (exact for a flat

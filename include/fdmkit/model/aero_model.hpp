@@ -47,6 +47,15 @@ struct AeroTerm {
   AeroVar multiply_by = AeroVar::One;
   AeroVar multiply_by2 = AeroVar::One;
   bool static_lift = false;  // part of the lift curve that the stall model blends
+
+  // True when the term's value depends on variable v (as a factor or a table input).
+  bool reads(AeroVar v) const {
+    if (multiply_by == v || multiply_by2 == v) return true;
+    if (table >= 0)
+      for (AeroVar in : inputs)
+        if (in == v) return true;
+    return false;
+  }
 };
 
 // Optional stall: blend the attached lift curve into a flat plate, 2 sign(a) sin^2(a) cos(a),

@@ -3,6 +3,7 @@
 // Breakpoints and values are flat arrays compiled once; a look-up allocates nothing.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace fdmkit {
@@ -23,7 +24,11 @@ class Table {
 
   // Interpolates at x[0..dims-1]. Sets `clamped` to true if any input was outside its
   // breakpoints (the value is then taken at the nearest edge).
-  double lookup(const double* x, bool& clamped) const;
+  double lookup(const double* x, bool& clamped) const { return lookup(x, clamped, nullptr); }
+  // The same, starting each input's search at hint[d] (the cell found last, dims() entries kept
+  // by the caller, any value valid) and leaving the cell found there: the same result, fewer
+  // comparisons when the inputs move little between calls.
+  double lookup(const double* x, bool& clamped, std::uint32_t* hint) const;
 
  private:
   int dims_ = 0;

@@ -23,13 +23,21 @@ struct Signal {
 
 class InputSchedule {
  public:
-  void add(Control c, Signal s) { channels_[static_cast<int>(c)].push_back(std::move(s)); }
+  void add(Control c, Signal s) {
+    auto& ch = channels_[static_cast<int>(c)];
+    if (ch.empty()) active_[static_cast<std::size_t>(active_count_++)] = static_cast<int>(c);
+    ch.push_back(std::move(s));
+  }
   bool has(Control c) const { return !channels_[static_cast<int>(c)].empty(); }
+  bool empty() const { return active_count_ == 0; }
   // Controls at time t: the base values plus every signal of each channel.
   Controls at(double t, const Controls& base) const;
 
  private:
   std::array<std::vector<Signal>, kControlCount> channels_{};
+  // The channels with signals, so that channels without any cost nothing in at().
+  std::array<int, kControlCount> active_{};
+  int active_count_ = 0;
 };
 
 }  // namespace fdmkit

@@ -48,7 +48,7 @@ class Simulation {
   void set_state(const State& x);
   Controls controls() const { return inputs_.at(time(), base_controls_); }
   Controls controls_at(double t) const { return inputs_.at(t, base_controls_); }
-  void set_base_controls(const Controls& u) { base_controls_ = u; }
+  void set_base_controls(const Controls& u);
   const Controls& base_controls() const { return base_controls_; }
   // Replaces the steady part of the wind (e.g. a command from outside); shear, gusts and
   // turbulence stay.
@@ -99,13 +99,31 @@ class Simulation {
   mutable Workspace scratch_;  // evaluations between steps (outputs, turbulence, triggers)
   State before_;               // the state before the current step (fuel clamp, last finite state)
   bool finite_ok_ = true;      // false after a step that made the state non-finite
+  // Control saturation, counted between steps. Only the channels it can change for are looked at
+  // per step: those with a scheduled input (`saturation_scheduled_`); a channel whose demand is
+  // its base control alone is decided once per set_base_controls() (`saturation_held_`: those
+  // saturated under the current base). Neither lists a channel a DAVE-ML law drives.
   std::array<std::int64_t, kControlCount> saturated_steps_{};
   std::array<bool, kControlCount> count_saturation_{};  // channels not driven by a DAVE-ML law
-  // Divergence checkpoints: level k keeps the states at the last two step counts that are
-  // multiples of 2^k (cur, prev), sized at construction.
+  std::array<int, kControlCount> saturation_scheduled_{};
+  int saturation_scheduled_count_ = 0;
+  std::array<int, kControlCount> saturation_held_{};
+  int saturation_held_count_ = 0;
+  void classify_saturation();
+  // Divergence checkpoints (checkpoints()): level 0 is the current state, `before_` (one step
+  // back) and `before2_` (two back, swapped in, never copied). Level k >= 1 keeps the states at
+  // the last two step counts that are multiples of 2^k; they share slots of a pool (a state is
+  // copied once, at even steps, whatever number of levels keep it), counted by references.
   static constexpr int kCheckpointLevels = 24;  // beyond 2^23 steps the top level keeps multiples of 2^23
-  struct Checkpoint { std::int64_t steps = -1; State state; };
-  std::vector<Checkpoint> checkpoints_;  // 2 per level: [2k] current, [2k + 1] previous
+  State before2_;
+  std::int64_t before_steps_ = -1, before2_steps_ = -1;  // their step counts (-1: none)
+  struct Checkpoint { std::int64_t steps = -1; int slot = -1; };
+  std::array<Checkpoint, 2 * kCheckpointLevels> checkpoints_{};  // [2k] current, [2k + 1] previous
+  std::vector<State> slots_;
+  std::vector<int> slot_refs_;
+  std::vector<int> free_slots_;  // reserved for every slot: push_back never allocates
+  void unref_slot(int slot);
+  void clear_checkpoints();
   void take_checkpoints();
   double dt_;
   double stop_alt_;
