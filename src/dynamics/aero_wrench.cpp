@@ -42,16 +42,25 @@ void finish_wrench(const AircraftModel& model, const AirData& air, const Control
   const double uw = std::sqrt(air.v_AB_B.x() * air.v_AB_B.x() + air.v_AB_B.z() * air.v_AB_B.z());
   const double ca = uw > 0.0 ? air.v_AB_B.x() / uw : 1.0, sa = uw > 0.0 ? air.v_AB_B.z() / uw : 0.0;
 
-  auto& C = ev.coefficients;
-  C.fill(0.0);
-  double cl_static = 0.0;
+  // Each coefficient (and the static lift, the last sum) adds its terms in the list's order; a run
+  // of terms into the same sum is added in a register, not through memory.
+  std::array<double, kCoefCount + 1> sums{};
+  int into = -1;
+  double acc = 0.0;
   for (std::size_t i = 0; i < aero.terms.size(); ++i) {
     const AeroTerm& term = aero.terms[i];
-    if (term.static_lift)
-      cl_static += ev.aero_terms[i];
-    else
-      C[int(term.coef)] += ev.aero_terms[i];
+    const int target = term.static_lift ? kCoefCount : int(term.coef);
+    if (target != into) {
+      if (into >= 0) sums[static_cast<std::size_t>(into)] = acc;
+      into = target;
+      acc = sums[static_cast<std::size_t>(into)];
+    }
+    acc += ev.aero_terms[i];
   }
+  if (into >= 0) sums[static_cast<std::size_t>(into)] = acc;
+  auto& C = ev.coefficients;
+  std::copy(sums.begin(), sums.begin() + kCoefCount, C.begin());
+  double cl_static = sums[kCoefCount];
   // Ground effect scales the attached lift curve and the polar's induced drag.
   const GroundEffectFactors ge = aero.ground_effect.enabled
                                      ? ground_effect_factors(aero, ref.span, wing_height_agl(model, ev))

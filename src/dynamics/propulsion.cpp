@@ -2,6 +2,7 @@
 // the electric propeller, and the steady thrust the performance analyses use.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "fdmkit/dynamics/propulsion.hpp"
@@ -17,10 +18,19 @@ PropellerOperatingPoint electric_propeller(const ElectricPropeller& p, double rh
   PropellerOperatingPoint op{};
   if (!(rho > 0.0)) return op;
   const double D = p.diameter;
+  // The diameter's powers are the same every call for one propeller: computed once per thread and
+  // diameter (the same numbers, without five pow calls per evaluation).
+  thread_local double last_D = std::numeric_limits<double>::quiet_NaN(), D3 = 0.0, D4 = 0.0, D5 = 0.0;
+  if (!(D == last_D)) {
+    last_D = D;
+    D3 = std::pow(D, 3);
+    D4 = std::pow(D, 4);
+    D5 = std::pow(D, 5);
+  }
   const double v_in = p.max_voltage * throttle;
-  const double a = rho * std::pow(D, 5) * p.cq[0] / (kTwoPi * kTwoPi);
-  const double b = rho * std::pow(D, 4) * p.cq[1] * va / kTwoPi + p.kq * p.kv / p.resistance;
-  const double c = rho * std::pow(D, 3) * p.cq[2] * va * va - p.kq * v_in / p.resistance +
+  const double a = rho * D5 * p.cq[0] / (kTwoPi * kTwoPi);
+  const double b = rho * D4 * p.cq[1] * va / kTwoPi + p.kq * p.kv / p.resistance;
+  const double c = rho * D3 * p.cq[2] * va * va - p.kq * v_in / p.resistance +
                    p.kq * p.no_load_current;
   const double disc = b * b - 4.0 * a * c;
   if (!(disc >= 0.0) || !(a > 0.0)) return op;
@@ -31,8 +41,8 @@ PropellerOperatingPoint electric_propeller(const ElectricPropeller& p, double rh
   const double cq = p.cq[2] * J * J + p.cq[1] * J + p.cq[0];
   const double k = omega * omega / (4.0 * std::numbers::pi * std::numbers::pi);
   op.omega = omega;
-  op.thrust = rho * std::pow(D, 4) * ct * k;
-  op.torque = rho * std::pow(D, 5) * cq * k;
+  op.thrust = rho * D4 * ct * k;
+  op.torque = rho * D5 * cq * k;
   return op;
 }
 
