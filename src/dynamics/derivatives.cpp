@@ -6,6 +6,7 @@
 
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/daveml_eval.hpp"
+#include "fdmkit/dynamics/fcs_commands.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/dynamics/propulsion.hpp"
 #include "fdmkit/dynamics/substates.hpp"
@@ -60,6 +61,7 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   // the actuators then move the surfaces towards them.
   Controls uc = u;
   if (model.daveml) daveml_control_law(model, x, ev, u, t, ws, uc);
+  if (model.fcs) fcs_commands(model, x, uc);  // the FCS's held commands (sampled between steps)
   ev.commands = uc;
   ev.surfaces = surface_positions(model, x, uc);
   const Controls& us = ev.surfaces;

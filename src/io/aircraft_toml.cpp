@@ -1,4 +1,6 @@
+#include <filesystem>
 #include "fdmkit/io/aircraft_toml.hpp"
+#include "fdmkit/io/fcs_toml.hpp"
 
 #include "fdmkit/dynamics/controls.hpp"
 #include "fdmkit/dynamics/state.hpp"
@@ -18,6 +20,8 @@
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
+
+namespace fs = std::filesystem;
 
 namespace fdmkit {
 namespace {
@@ -160,8 +164,20 @@ AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& f
   parse_fuel_and_payload(root, *model);  // [[point_mass]], [[tank]]: model->mass becomes the loaded aircraft
 
   parse_controls(root.section("controls"), *model);
-  root.reject_unknown();
   assign_state_layout(*model);
+  // A flight-control system: inline ([fcs]) or in a systems file relative to this file.
+  const auto fcs_file = root.string("fcs_file");
+  if (auto fcs = root.section("fcs")) {
+    if (fcs_file) root.fail("fcs_file", "give the FCS once: fcs_file or an [fcs] table");
+    model->fcs = parse_fcs(*fcs, *model);
+  } else if (fcs_file) {
+    fs::path p(*fcs_file);
+    if (p.is_relative()) p = fs::path(file).parent_path() / p;
+    if (!fs::exists(p)) root.fail("fcs_file", "systems file not found: " + p.lexically_normal().string());
+    model->fcs = load_fcs_file(p.lexically_normal().string(), *model);
+  }
+  root.reject_unknown();
+  if (model->fcs) assign_state_layout(*model);
   return model;
 }
 

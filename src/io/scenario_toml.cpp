@@ -6,6 +6,7 @@
 #include "failure_toml.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/daveml_aircraft.hpp"
+#include "fdmkit/io/fcs_toml.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/nearest_name.hpp"
 #include "fdmkit/io/sensors_toml.hpp"
@@ -331,6 +332,21 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
     out->reject_unknown();
   }
   if (auto sen = root.section("sensors")) s.sensors = parse_sensors(*sen);
+  // A flight-control system for this scenario (after the trim, which is solved without it: the
+  // FCS then starts from the trimmed controls, its pilot_ inputs).
+  if (auto fcs = root.section("fcs")) {
+    std::shared_ptr<const NativeFcs> f = s.aircraft->fcs;
+    if (auto path = fcs->string("file")) {
+      fs::path p(*path);
+      if (p.is_relative()) p = fs::path(base_dir) / p;
+      if (!fs::exists(p)) fcs->fail("file", "systems file not found: " + p.lexically_normal().string());
+      f = load_fcs_file(p.lexically_normal().string(), *s.aircraft);
+    }
+    if (!f) fcs->fail_missing("file", "the aircraft has no FCS; name a systems file (file = ...)");
+    if (auto set = fcs->section("set")) f = apply_fcs_settings(*set, f);
+    fcs->reject_unknown();
+    s.aircraft = attach_fcs(s.aircraft, f);
+  }
   root.reject_unknown();
   return s;
 }

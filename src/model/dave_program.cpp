@@ -82,7 +82,7 @@ void DaveProgram::reset(double* values) const {
   std::copy(defaults_.begin(), defaults_.end(), values);
 }
 
-double DaveProgram::lookup(const TableFn& t, const double* v, bool& clamped) const {
+double DaveProgram::table_lookup(const TableFn& t, const double* v, bool& clamped) {
   const int nd = static_cast<int>(t.dims.size());
   std::array<std::size_t, kMaxTableDims> lo{};
   std::array<double, kMaxTableDims> frac{};
@@ -137,9 +137,13 @@ double DaveProgram::lookup(const TableFn& t, const double* v, bool& clamped) con
 }
 
 void DaveProgram::evaluate(double* v, std::uint64_t* clamped) const {
+  evaluate_range(v, 0, static_cast<int>(tape_.size()), clamped);
+}
+
+void DaveProgram::evaluate_range(double* v, int begin, int end, std::uint64_t* clamped) const {
   const Instr* code = tape_.data();
-  const std::size_t n = tape_.size();
-  std::size_t pc = 0;
+  const auto n = static_cast<std::size_t>(end);
+  std::size_t pc = static_cast<std::size_t>(begin);
   while (pc < n) {
     const Instr& in = code[pc++];
     switch (in.op) {

@@ -87,6 +87,15 @@ void assign_state_layout(AircraftModel& model) {
                                  [](int j) { return "law_command_" + std::to_string(j); });
     }
   }
+  if (model.fcs) {
+    const FcsSystem& f = model.fcs->system;
+    l.fcs_signal_count = f.signal_count();
+    l.fcs_signals = append(l.discrete, l.discrete_names, l.fcs_signal_count,
+                           [&](int k) { return "fcs_" + f.signal_names[static_cast<std::size_t>(k)]; });
+    l.fcs_state_count = f.state_count;
+    l.fcs_states = append(l.discrete, l.discrete_names, l.fcs_state_count,
+                          [&](int k) { return "fcs_state_" + std::to_string(k); });
+  }
   model.layout = std::move(l);
 }
 

@@ -7,6 +7,7 @@
 #include "fdmkit/dynamics/propulsion.hpp"
 #include "fdmkit/env/geodesy.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/sim/fcs_sampler.hpp"
 #include "fdmkit/sim/output_channels.hpp"
 
 #include <algorithm>
@@ -68,6 +69,11 @@ Simulation::Simulation(const Scenario& s)
   // A run starts with full initial fuel, the actuators at their first commands and the engines
   // spooled to the first throttle (a scenario that begins in flight begins in equilibrium).
   initialize_substates(*model_, initial_);
+  if (model_->fcs) {  // the FCS's initial signals; its commands the pilot's until its first frame
+    fcs_ = std::make_shared<const FcsSampler>(*model_, dt_);
+    fcs_->reset(initial_);
+    fcs_->hold_pilot(inputs_.at(0.0, base_controls_), initial_);
+  }
   settle_substates(*model_, env_, 0.0, inputs_.at(0.0, base_controls_), initial_);
   // The initial state carries the control law's first commands (the t = 0 outputs use them).
   if (model_->daveml) daveml_sample_control_law(*model_, env_, inputs_.at(0.0, base_controls_), 0.0, scratch_, initial_);
@@ -84,8 +90,16 @@ Simulation::Simulation(const Scenario& s)
     r_E0_ = env_.earth.R_IE(0.0).transpose() * state_.r_I();
     R_NE0_ = R_EN(g.lat, g.lon).transpose();
   }
+  // The flight-control system's first frame, on the initial state (the t = 0 outputs carry it).
+  if (fcs_) {
+    sample_fcs(initial_, 0.0, 0);
+    state_ = initial_;
+    before_ = initial_;
+  }
   check_failures();
   count_saturation_.fill(true);
+  if (model_->fcs)
+    for (const FcsControlBinding& b : model_->fcs->commands) count_saturation_[static_cast<std::size_t>(b.control)] = false;
   if (model_->daveml && model_->daveml->control)
     for (const DaveOutputBinding& o : model_->daveml->control->outputs)
       if (o.target == DaveTarget::Control) count_saturation_[static_cast<std::size_t>(o.control)] = false;
@@ -236,6 +250,8 @@ StepStatus Simulation::step() {
   // A DAVE-ML control law runs once per step (at the step's start time, so the state logged at
   // that time carries the commands it flies the next step with), held over the step in the state.
   if (model.daveml) daveml_sample_control_law(model, env_, inputs_.at(time(), base_controls_), time(), scratch_, state_);
+  // The flight-control system likewise: one frame at the new state, its commands held over the next step.
+  if (fcs_) sample_fcs(state_, time(), steps_);
   check_failures();
   if (stop_alt_ > -1e29) {
     const Geodetic g = env_.earth.geodetic(state_.r_I(), time());
@@ -251,6 +267,13 @@ StepStatus Simulation::run(double until_s) {
     if (st != StepStatus::Ok) return st;
   }
   return StepStatus::Ok;
+}
+
+void Simulation::sample_fcs(State& x, double t, std::int64_t step) {
+  const Controls u = inputs_.at(t, base_controls_);
+  evaluate(*model_, env_, x, u, t, scratch_, scratch_.scratch);
+  const OutputContext ctx{*model_, x, scratch_.scratch, u, t, env_.earth, r_E0_, R_NE0_};
+  fcs_->sample(ctx, u, x, static_cast<std::uint64_t>(step));
 }
 
 Evaluation Simulation::evaluate_now() const { return evaluation_now(); }

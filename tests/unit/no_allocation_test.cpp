@@ -18,6 +18,7 @@
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/sim/simulation.hpp"
 #include "support/bundled_files.hpp"
+#include "support/fcs_builder.hpp"
 
 extern "C" {
 void* __real_malloc(std::size_t n);
@@ -507,3 +508,71 @@ TEST(NoAllocation, DaveMLLawWithTheCrossTrackInput) {
 
 }  // namespace
 }  // namespace fdmkit
+
+// fcs_run allocates nothing, with every kind of component (and a channel, delays and noise).
+TEST(NoAllocation, FcsRunWithEveryKindOfComponent) {
+  using fdmkit::FcsKind;
+  fdmkit::test::FcsBuilder b;
+  const int x = b.signal("x", 0.3), y = b.signal("y", 0.1);
+  auto one = [&](FcsKind k) { return b.add(k, "c" + std::to_string(b.f.components.size()), {{x, false}}); };
+  for (FcsKind k : {FcsKind::Gain, FcsKind::AerosurfaceScale, FcsKind::Summer, FcsKind::Pid, FcsKind::Integrator,
+                    FcsKind::Kinematic, FcsKind::Deadband, FcsKind::Function, FcsKind::LinearActuator}) {
+    const int c = one(k);
+    if (k == FcsKind::Kinematic) {
+      b.at(c).detents = {0, 1, 2};
+      b.at(c).transition_times_s = {0, 1, 1};
+    }
+    b.at(c).ki = b.number(0.5);
+  }
+  for (FcsKind k : {FcsKind::Lag, FcsKind::LeadLag, FcsKind::Washout, FcsKind::SecondOrder}) {
+    const int c = one(k);
+    for (int i = 0; i < 6; ++i) b.at(c).c[static_cast<std::size_t>(i)] = b.number(1.0 + i);
+  }
+  const int sg = one(FcsKind::ScheduledGain);
+  fdmkit::DaveProgram::TableFn t;
+  t.dims.resize(1);
+  t.dims[0].slot = y;
+  t.dims[0].breakpoints = {0, 1};
+  t.values = {1, 2};
+  b.at(sg).table = t;
+  const int sw = one(FcsKind::Switch);
+  b.at(sw).conditions.push_back({false, false, {}, x, fdmkit::FcsCompare::Gt, y});
+  b.at(sw).conditions.push_back({true, true, {0}});
+  b.at(sw).tests = {{1, {y, true}}};
+  b.at(sw).delay_frames = 4;
+  const int act = one(FcsKind::Actuator);
+  b.at(act).lag = y;  // a lag from a signal: coefficients recomputed in the step
+  b.at(act).rate_limit_incr = b.at(act).rate_limit_decr = b.number(0.5);
+  b.at(act).hysteresis_width = 0.01;
+  b.at(act).delay_frames = 2;
+  for (FcsKind k : {FcsKind::Sensor, FcsKind::Accelerometer, FcsKind::Gyro, FcsKind::Magnetometer}) {
+    const int c = one(k);
+    b.at(c).noise = 0.1;
+    b.at(c).noise_type = fdmkit::FcsNoise::Absolute;
+    b.at(c).noise_gaussian = true;
+    b.at(c).bits = 8;
+    b.at(c).quant_max = 1.0;
+    b.at(c).sensor_lag = 2.0;
+    b.at(c).delay_frames = 3;
+    b.at(c).rates = {x, y, x};
+    b.at(c).specific_force = {y, y, x};
+    b.at(c).field = {x, x, y};
+  }
+  const int ang = one(FcsKind::Angle);
+  b.at(ang).source = x;
+  b.at(ang).target = y;
+  for (FcsKind k : {FcsKind::WaypointHeading, FcsKind::WaypointDistance}) {
+    const int c = one(k);
+    b.at(c).source_lat = b.at(c).source_lon = x;
+    b.at(c).target_lat = b.at(c).target_lon = y;
+  }
+  const int d = b.add(FcsKind::Distributor, "dist");
+  b.at(d).conditions.push_back({false, false, {}, x, fdmkit::FcsCompare::Ge, y});
+  b.at(d).cases.push_back({0, {{b.signal("z"), {x, true}}}});
+  b.f.channels.push_back({"all", 0, static_cast<int>(b.f.components.size()), 1, -1, -1});
+  b.done(0.01);
+  CountingScope c;
+  for (int k = 0; k < 100; ++k) b.run();
+  EXPECT_EQ(c.allocations(), 0);
+  EXPECT_EQ(c.deallocations(), 0);
+}

@@ -10,6 +10,7 @@
 #include "fdmkit/model/aero_model.hpp"
 #include "fdmkit/model/daveml_model.hpp"
 #include "fdmkit/model/engine_model.hpp"
+#include "fdmkit/model/native_fcs.hpp"
 #include "fdmkit/model/state_layout.hpp"
 
 namespace fdmkit {
@@ -112,6 +113,8 @@ struct AircraftModel {
   std::array<ActuatorSpec, 16> actuators{};  // per control channel (layout.actuator[channel])
   // Optional DAVE-ML blocks (control law, aero, propulsion); null for native models.
   std::shared_ptr<const DaveMLModel> daveml;
+  // Optional flight-control system ([fcs] or fcs_file, or a scenario's [fcs]); null: no FCS code runs.
+  std::shared_ptr<const NativeFcs> fcs;
   // Offsets, sizes and names of the continuous and discrete states (assign_state_layout()).
   StateLayout layout;
 };

@@ -108,9 +108,14 @@ class DaveProgram {
   // Runs the tape. Inputs (and any non-computed variable) must already hold their values.
   // Table inputs limited to their breakpoints add one to *clamped each (if given).
   void evaluate(double* values, std::uint64_t* clamped = nullptr) const;
+  // Runs tape instructions [begin, end) only (jumps in the tape are absolute indices, so a range
+  // holds its own jumps): an FCS function component's part of a shared tape.
+  void evaluate_range(double* values, int begin, int end, std::uint64_t* clamped = nullptr) const;
 
   // Interpolates one table function at the current values (exposed for tests).
-  double lookup(const TableFn& t, const double* values, bool& clamped) const;
+  double lookup(const TableFn& t, const double* values, bool& clamped) const { return table_lookup(t, values, clamped); }
+  // The same, without a program (an FCS scheduled gain's table).
+  static double table_lookup(const TableFn& t, const double* values, bool& clamped);
 
  private:
   friend class DaveCompiler;

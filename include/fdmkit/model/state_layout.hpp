@@ -17,6 +17,8 @@
 //   engine latches         two per engine: the latched failure and the throttle a stuck lever holds
 //   DAVE-ML law outputs    the control law's commands, sampled once per step (a per_step law)
 //   DAVE-ML commands       a continuous law's scheduled commands, held between steps
+//   FCS signals            every signal of the flight-control system (its commands among them)
+//   FCS states             the components' memory (filter histories, integrals, delay lines)
 #include <array>
 #include <string>
 #include <vector>
@@ -45,6 +47,10 @@ struct StateLayout {
   int turbulence = 0;                     // offset in d
   int daveml_law = -1;                    // offset in d of a per_step law's outputs, or -1
   int daveml_commands = -1;               // offset in d of held scheduled commands, or -1
+  int fcs_signals = -1;                   // offset in d of the FCS signal array, or -1
+  int fcs_signal_count = 0;
+  int fcs_states = -1;                    // offset in d of the FCS component states, or -1
+  int fcs_state_count = 0;
 
   std::vector<std::string> continuous_names;  // boundary names with units (state_names in Python)
   std::vector<std::string> discrete_names;

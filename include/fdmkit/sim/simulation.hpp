@@ -14,6 +14,8 @@
 
 namespace fdmkit {
 
+class FcsSampler;  // sim/fcs_sampler.hpp
+
 // The rigid-body state at the scenario's initial condition (the rigid body only: a Simulation
 // conforms it to its model's layout).
 State initial_state(const EarthModel& earth, const InitialCondition& ic);
@@ -120,6 +122,9 @@ class Simulation {
   Vec3 r_E0_ = Vec3::Zero();
   Mat3 R_NE0_ = Mat3::Identity();
   void check_failures();
+  // The flight-control system (model.fcs), prepared for this run's dt; null without one.
+  std::shared_ptr<const FcsSampler> fcs_;
+  void sample_fcs(State& x, double t, std::int64_t step);
 };
 
 }  // namespace fdmkit
