@@ -561,6 +561,10 @@ std::shared_ptr<const NativeFcs> parse_fcs(TomlSection& root, const AircraftMode
         const FcsControlName* cmd = nullptr;
         for (const auto& cn : fcs_command_names())
           if (cn.name == o) cmd = &cn;
+        bool input = false;
+        for (const auto& ch : r.channel_names) input |= ch == o;
+        for (const auto& pn : fcs_pilot_names()) input |= pn.name == o;
+        if (input) sec.fail("output", who + ": '" + o + "' is an input from the simulation; a component cannot write it");
         if (!cmd) {
           std::vector<std::string> k = r.known();
           for (const auto& cn : fcs_command_names()) k.push_back(cn.name);

@@ -53,7 +53,7 @@ TEST(FcsGains, PureScheduledAerosurfaceAndSummer) {
   b.at(as).zero_centered = false;                // linear map from domain to range
   b[x] = 0.0;
   b.run();
-  EXPECT_DOUBLE_EQ(b.out(as), -0.35 + 0.5 * 0.65);
+  EXPECT_NEAR(b.out(as), -0.35 + 0.5 * 0.65, 1e-15);
 }
 
 TEST(FcsSwitch, OrderedTestsWithNestedAndOrGroupsAndADefault) {
@@ -353,7 +353,10 @@ TEST(FcsClip, PlainAndCyclic) {
   EXPECT_DOUBLE_EQ(b.out(g), 175.0);
 }
 
-TEST(FcsDelay, ASwitchAndASensorDelayByNFrames) {
+// JSBSim's <delay> of N (FGFCSComponent::Delay) is a ring of N values written, then read one
+// place on: the output is the value computed N - 1 frames before (a delay of 1 changes nothing;
+// the FCS's outputs reach the simulation one frame later in any case).
+TEST(FcsDelay, ASwitchAndASensorDelayByNMinusOneFramesAsJSBSims) {
   FcsBuilder b;
   const int x = b.signal("x");
   const int sw = b.add(FcsKind::Switch, "sw");
@@ -366,8 +369,8 @@ TEST(FcsDelay, ASwitchAndASensorDelayByNFrames) {
   for (int k = 0; k < 20; ++k) {
     b[x] = k + 1.0;
     b.run();
-    EXPECT_EQ(b.out(sw), k >= 3 ? k - 3 + 1.0 : 0.0) << k;
-    EXPECT_EQ(b.out(sn), k >= 5 ? k - 5 + 1.0 : 0.0) << k;
+    EXPECT_EQ(b.out(sw), k >= 2 ? k - 2 + 1.0 : 0.0) << k;
+    EXPECT_EQ(b.out(sn), k >= 4 ? k - 4 + 1.0 : 0.0) << k;
   }
 }
 

@@ -571,7 +571,7 @@ TEST(NoAllocation, FcsRunWithEveryKindOfComponent) {
   b.at(d).cases.push_back({0, {{b.signal("z"), {x, true}}}});
   b.f.channels.push_back({"all", 0, static_cast<int>(b.f.components.size()), 1, -1, -1});
   b.done(0.01);
-  CountingScope c;
+  fdmkit::CountingScope c;
   for (int k = 0; k < 100; ++k) b.run();
   EXPECT_EQ(c.allocations(), 0);
   EXPECT_EQ(c.deallocations(), 0);
