@@ -95,7 +95,7 @@ void DaveProgram::reset(double* values) const {
   std::copy(defaults_.begin(), defaults_.end(), values);
 }
 
-double DaveProgram::lookup(const TableFn& t, const double* v, bool& clamped) const {
+double DaveProgram::table_lookup(const TableFn& t, const double* v, bool& clamped) {
   const int nd = static_cast<int>(t.dims.size());
   // Per input: the cell's lower corner (times its stride), the fraction across it, and whether it
   // has an upper corner (not along a single breakpoint).

@@ -11,6 +11,7 @@
 #include "fdmkit/model/daveml_model.hpp"
 #include "fdmkit/model/engine_model.hpp"
 #include "fdmkit/model/jsbsim_model.hpp"
+#include "fdmkit/model/native_fcs.hpp"
 #include "fdmkit/model/state_layout.hpp"
 
 namespace fdmkit {
@@ -115,6 +116,8 @@ struct AircraftModel {
   std::shared_ptr<const DaveMLModel> daveml;
   // A JSBSim aircraft's properties, functions and bindings (io/jsbsim_aircraft.hpp); null otherwise.
   std::shared_ptr<const JsbsimModel> jsbsim;
+  // Optional flight-control system ([fcs] or fcs_file, or a scenario's [fcs]); null: no FCS code runs.
+  std::shared_ptr<const NativeFcs> fcs;
   // Offsets, sizes and names of the continuous and discrete states (assign_state_layout()).
   StateLayout layout;
 };

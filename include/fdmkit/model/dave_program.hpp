@@ -118,7 +118,9 @@ class DaveProgram {
   int tape_size() const { return static_cast<int>(tape_.size()); }
 
   // Interpolates one table function at the current values (exposed for tests).
-  double lookup(const TableFn& t, const double* values, bool& clamped) const;
+  double lookup(const TableFn& t, const double* values, bool& clamped) const { return table_lookup(t, values, clamped); }
+  // The same, without a program (an FCS scheduled gain's table).
+  static double table_lookup(const TableFn& t, const double* values, bool& clamped);
 
  private:
   friend class DaveCompiler;

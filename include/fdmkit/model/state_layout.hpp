@@ -19,6 +19,8 @@
 //   DAVE-ML commands       a continuous law's scheduled commands, held between steps
 //   JSBSim properties      a JSBSim aircraft's property array (its flight-control system and a
 //                          script's events change it between steps)
+//   FCS signals            every signal of the flight-control system (its commands among them)
+//   FCS states             the components' memory (filter histories, integrals, delay lines)
 #include <array>
 #include <string>
 #include <vector>
@@ -48,6 +50,10 @@ struct StateLayout {
   int daveml_law = -1;                    // offset in d of a per_step law's outputs, or -1
   int daveml_commands = -1;               // offset in d of held scheduled commands, or -1
   int jsbsim_properties = -1;             // offset in d of a JSBSim aircraft's property array, or -1
+  int fcs_signals = -1;                   // offset in d of the FCS signal array, or -1
+  int fcs_signal_count = 0;
+  int fcs_states = -1;                    // offset in d of the FCS component states, or -1
+  int fcs_state_count = 0;
 
   std::vector<std::string> continuous_names;  // boundary names with units (state_names in Python)
   std::vector<std::string> discrete_names;
