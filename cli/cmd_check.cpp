@@ -1,4 +1,5 @@
 // fdmkit check AIRCRAFT.toml: validate a model and print its summary.
+#include <algorithm>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -153,7 +154,11 @@ void check_command(const CheckArgs& a) {
   }
   std::cout << fmt::format("  reference       S {:.4g} m^2, b {:.4g} m, c {:.4g} m, AR {:.3g}\n", r.area, r.span,
                            r.chord, AR);
-  if (m->daveml && m->daveml->aero)
+  if (m->jsbsim)
+    std::cout << fmt::format("  aerodynamics    JSBSim functions: {} properties, {} instructions, {} tables; engines: {}\n",
+                             std::count_if(m->jsbsim->names.begin(), m->jsbsim->names.end(), [](const std::string& n) { return !n.empty(); }),
+                             m->jsbsim->program->tape_size(), m->jsbsim->program->tables().size(), m->engines.size());
+  else if (m->daveml && m->daveml->aero)
     std::cout << fmt::format("  aerodynamics    from DAVE-ML (below); native engines: {}\n", m->engines.size());
   else
     std::cout << fmt::format("  aerodynamics    {} terms, {} tables; engines: {}\n", m->aero.terms.size(),

@@ -4,6 +4,8 @@
 
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/derivatives.hpp"
+#include "fdmkit/dynamics/jsbsim_eval.hpp"
+#include "fdmkit/dynamics/substates.hpp"
 #include "fdmkit/env/atmosphere.hpp"
 
 namespace fdmkit {
@@ -22,8 +24,19 @@ StaticDerivatives static_derivatives(const AircraftModel& model, double alpha, d
     Controls u;
     Workspace ws;
     Evaluation ev;
-    aero_wrench(model, air, alt_m, atm.density, 0.0, settled_surfaces(model, u), ws, ev);
-    cl = ev.coefficients[int(Coef::CL)];
+    if (model.jsbsim) {
+      // A JSBSim aircraft: its aerodynamics tape at this instant, the controls at their defaults.
+      State x(model.layout);
+      initialize_substates(model, x);
+      ev.size_for(model);
+      ev.air = air;
+      ev.atmosphere = atm;
+      ev.geodetic.alt = alt_m;
+      ev.height_agl = alt_m;
+      jsbsim_wrench(model, Environment{}, x, 0.0, 0.0, ws, ev);
+    } else {
+      aero_wrench(model, air, alt_m, atm.density, 0.0, settled_surfaces(model, u), ws, ev);
+    }
     // CL from the force too, so body-axis CX/CZ models count: lift is -Z_stability.
     const Vec3& F = ev.f_aero_B;
     cl = (F.x() * std::sin(a) - F.z() * std::cos(a)) / qS;

@@ -130,6 +130,13 @@ void evaluate(const AircraftModel& model, const Environment& env, const State& x
   // control law, thrust, gear and mass do not depend on it), then the accelerations. Its table
   // look-ups count as the full pass's did: every look-up of the first pass except the alpha-dot
   // terms', which count again at their new value.
+  if (model.jsbsim) {
+    // A JSBSim aircraft's aerodynamics are one tape: the second pass evaluates it all again with
+    // alpha-dot (its look-ups counted once, by this pass).
+    ws.clamped_lookups = clamps_before;
+    evaluate_with_alpha_dot(model, env, x, u, t, alpha_dot, ws, ev, idot_w);
+    return;
+  }
   ws.clamped_lookups += ws.clamped_lookups - clamps_before - ev.aero_alpha_dot_clamps;
   aero_wrench_alpha_dot(model, ev.air, alpha_dot, ev.surfaces, ws, ev);
   newton_euler(model, x, idot_w, ev);

@@ -1,5 +1,6 @@
 #include <filesystem>
 #include "fdmkit/io/aircraft_toml.hpp"
+#include "fdmkit/io/jsbsim_aircraft.hpp"
 #include "fdmkit/io/fcs_toml.hpp"
 
 #include "fdmkit/dynamics/controls.hpp"
@@ -182,6 +183,9 @@ AircraftModelPtr compile_aircraft(const toml::table& table, const std::string& f
 }
 
 AircraftModelPtr load_aircraft(const std::string& path) {
+  // A JSBSim aircraft (<fdm_config>) is read by its own reader; what it does not support is an
+  // error (docs/jsbsim.md).
+  if (is_jsbsim_file(path, "fdm_config")) return load_jsbsim_aircraft(path).model;
   const toml::table t = parse_toml_file(path);
   return compile_aircraft(t, path);
 }
