@@ -46,20 +46,52 @@ if(NOT FDMKIT_GIT_REV)
   set(FDMKIT_GIT_REV "unknown")
 endif()
 
-# One source file per concept; the globs keep CMake out of the way of new files.
-file(GLOB_RECURSE FDMKIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(fdmkit_core STATIC ${FDMKIT_SOURCES})
-target_include_directories(fdmkit_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(fdmkit_core PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE pugixml::pugixml)
-if(NOT FDMKIT_BUILD_FUZZ)
-  target_link_libraries(fdmkit_core PRIVATE tomlplusplus::tomlplusplus)
-endif()  # fuzzing: toml++ header-only (its default), so the TOML parser is instrumented too
-target_compile_definitions(fdmkit_core PUBLIC
+# One library per layer, lowest first; each may use only the layers before it (docs/architecture.md).
+# A layer is the directory pair include/fdmkit/LAYER and src/LAYER; its sources are globbed, so a
+# new file lands in its layer with no CMake edit. scripts/check_layers.py reads this list.
+set(FDMKIT_LAYERS base math env model dynamics nav sim analysis io run)
+
+# Static libraries do not fail on an upward #include, so the layer check runs before any layer
+# compiles (and again as a test): an include of a higher layer, a cycle, fails the build.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB_RECURSE FDMKIT_LAYER_FILES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/include/fdmkit/*.hpp ${CMAKE_SOURCE_DIR}/src/*.cpp ${CMAKE_SOURCE_DIR}/src/*.hpp)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/fdmkit_layers.ok
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --root ${CMAKE_SOURCE_DIR}
+          --stamp ${CMAKE_BINARY_DIR}/fdmkit_layers.ok
+  DEPENDS ${FDMKIT_LAYER_FILES} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR}/CMakeLists.txt
+  COMMENT "Checking that every layer includes only the layers below it")
+add_custom_target(fdmkit_layer_check DEPENDS ${CMAKE_BINARY_DIR}/fdmkit_layers.ok)
+
+# base: the error types, header-only; it carries what every layer needs (the include path, the
+# version, Eigen, fmt, JSON).
+add_library(fdmkit_base INTERFACE)
+target_include_directories(fdmkit_base INTERFACE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(fdmkit_base INTERFACE Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(fdmkit_base INTERFACE
   FDMKIT_VERSION="${PROJECT_VERSION}" FDMKIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set(FDMKIT_BELOW fdmkit_base)
+foreach(layer IN LISTS FDMKIT_LAYERS)
+  if(layer STREQUAL "base")
+    continue()
+  endif()
+  file(GLOB_RECURSE FDMKIT_LAYER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
+  add_library(fdmkit_${layer} STATIC ${FDMKIT_LAYER_SOURCES})
+  target_link_libraries(fdmkit_${layer} PUBLIC ${FDMKIT_BELOW})  # the layer below, and so all below it
+  add_dependencies(fdmkit_${layer} fdmkit_layer_check)
+  set(FDMKIT_BELOW fdmkit_${layer})
+endforeach()
+# The file formats are read in io only (check_layers.py refuses toml++ and pugixml elsewhere).
+target_link_libraries(fdmkit_io PRIVATE pugixml::pugixml)
+if(NOT FDMKIT_BUILD_FUZZ)
+  target_link_libraries(fdmkit_io PRIVATE tomlplusplus::tomlplusplus)
+endif()  # fuzzing: toml++ header-only (its default), so the TOML parser is instrumented too
 # The revision goes only to the files that print it, so a commit recompiles three files, not all.
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sim/run.cpp ${CMAKE_SOURCE_DIR}/cli/main.cpp
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/run/run.cpp ${CMAKE_SOURCE_DIR}/cli/main.cpp
   PROPERTIES COMPILE_DEFINITIONS FDMKIT_GIT_REV="${FDMKIT_GIT_REV}")
+# The one name the front ends (cli, python, bench, fuzz, tests) link: every layer.
+add_library(fdmkit_core INTERFACE)
+target_link_libraries(fdmkit_core INTERFACE ${FDMKIT_BELOW})
 
 file(GLOB_RECURSE FDMKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
 add_executable(fdmkit ${FDMKIT_CLI_SOURCES})
@@ -82,6 +114,11 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/tests/unit/no_allocation_test.cpp)
 endif()
 include(GoogleTest)
 gtest_discover_tests(fdmkit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The layer order holds in this tree, and the checker does refuse an upward include (fixtures).
+add_test(NAME Layers.SourceTreeIncludesOnlyDownward
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --root ${CMAKE_SOURCE_DIR})
+add_test(NAME Layers.CheckerRefusesUpwardIncludes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/layers/check_layers_test.py)
 
 if(FDMKIT_BUILD_BENCH)
   find_package(benchmark REQUIRED)

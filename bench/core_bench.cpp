@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fdmkit/dynamics/derivatives.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/simulation.hpp"
 
@@ -14,7 +15,7 @@ using namespace fdmkit;
 
 const std::string kRoot = FDMKIT_SOURCE_DIR_BENCH;
 
-Scenario load(const std::string& rel) { return load_scenario(kRoot + "/" + rel); }
+Scenario load(const std::string& rel) { return prepare(load_scenario(kRoot + "/" + rel)); }
 
 void BM_Derivatives(benchmark::State& st, const char* scenario) {
   const Scenario s = load(scenario);

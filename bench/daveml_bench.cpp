@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fdmkit/dynamics/derivatives.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/simulation.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 using namespace fdmkit;
 
 void BM_F16Derivatives(benchmark::State& st, const char* scenario) {
-  const Scenario s = load_scenario(std::string(FDMKIT_SOURCE_DIR_BENCH) + "/" + scenario);
+  const Scenario s = prepare(load_scenario(std::string(FDMKIT_SOURCE_DIR_BENCH) + "/" + scenario));
   const State x = Simulation(s).state();  // the model's layout, settled
   Workspace ws;
   StateDerivative xdot;
@@ -27,7 +28,7 @@ BENCHMARK_CAPTURE(BM_F16Derivatives, f16_case11, "scenarios/nesc/atmos_11.toml")
 BENCHMARK_CAPTURE(BM_F16Derivatives, f16_autopilot_case13p1, "scenarios/nesc/atmos_13p1.toml");
 
 void BM_F16AeroTape(benchmark::State& st) {
-  const Scenario s = load_scenario(std::string(FDMKIT_SOURCE_DIR_BENCH) + "/scenarios/nesc/atmos_11.toml");
+  const Scenario s = prepare(load_scenario(std::string(FDMKIT_SOURCE_DIR_BENCH) + "/scenarios/nesc/atmos_11.toml"));
   const DaveBlock& aero = *s.aircraft->daveml->aero;
   DaveProgram::Values v;
   std::copy(aero.defaults.begin(), aero.defaults.end(), v.begin());

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fdmkit/dynamics/derivatives.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/simulation.hpp"
 
@@ -16,7 +17,7 @@ using namespace fdmkit;
 const std::string kData = std::string(FDMKIT_SOURCE_DIR_BENCH) + "/tests/data/";
 
 void BM_EngineStep(benchmark::State& st, const char* scenario) {
-  const Scenario s = load_scenario(kData + scenario);
+  const Scenario s = prepare(load_scenario(kData + scenario));
   Simulation sim(s);
   for (auto _ : st) {
     if (sim.time() >= s.duration) sim.reset();
@@ -28,7 +29,7 @@ BENCHMARK_CAPTURE(BM_EngineStep, piston, "piston_step.toml");
 BENCHMARK_CAPTURE(BM_EngineStep, turbofan, "turbofan_step.toml");
 
 void BM_EngineDerivatives(benchmark::State& st, const char* scenario) {
-  const Scenario s = load_scenario(kData + scenario);
+  const Scenario s = prepare(load_scenario(kData + scenario));
   const Simulation sim(s);
   const State x = sim.state();
   Workspace ws;

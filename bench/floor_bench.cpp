@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/simulation.hpp"
 
@@ -107,7 +108,7 @@ double cpu_seconds() {
 // fdmkit's sphere step over the floor's, each the median CPU time per step of 15 interleaved
 // blocks of 20,000 steps (interleaved so that a noisy neighbour slows both alike).
 void BM_SphereStepOverFloor(benchmark::State& st) {
-  fdmkit::Scenario sc = fdmkit::load_scenario(std::string(FDMKIT_SOURCE_DIR_BENCH) + "/scenarios/nesc/atmos_06.toml");
+  fdmkit::Scenario sc = fdmkit::prepare(fdmkit::load_scenario(std::string(FDMKIT_SOURCE_DIR_BENCH) + "/scenarios/nesc/atmos_06.toml"));
   sc.output.file.clear();
   constexpr int kBlocks = 15, kSteps = 20000;
   double ratio = 0.0, fdmkit_us = 0.0, floor_us = 0.0;

@@ -15,8 +15,9 @@
 #include "cli_util.hpp"
 #include "command_registry.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
-#include "fdmkit/nav/dead_reckoning.hpp"
+#include "fdmkit/analysis/dead_reckoning.hpp"
 #include "fdmkit/sim/csv_recorder.hpp"
 #include "python_module.hpp"
 
@@ -105,7 +106,7 @@ void run(const Args& a) {
     throw ModelError("", 0, "--outage-s", fmt::format("expected T1 < T2, got {},{}", opt.t1_s, opt.t2_s));
   const FlightLog log = FlightLog::read(a.csv);
   const std::string scenario_file = scenario_of(a);
-  const Scenario scenario = load_scenario(scenario_file);
+  const Scenario scenario = prepare(load_scenario(scenario_file));
   const DeadReckoningResult r = dead_reckon(log, scenario, opt);
 
   json j;

@@ -23,6 +23,7 @@
 #include "fdmkit/analysis/performance/point_mass_scenario.hpp"
 #include "fdmkit/analysis/performance/report.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 #include "fdmkit/math/units.hpp"
 
 

@@ -10,10 +10,11 @@
 #include "file_kind_check.hpp"
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/realtime_run.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/realtime_run.hpp"
+#include "fdmkit/run/run.hpp"
 
 namespace fdmkit::cli {
 namespace {
@@ -70,7 +71,7 @@ void realtime_command(const RunArgs& a, const Scenario& s) {
 }
 
 void run_command(const RunArgs& a) {
-  Scenario s = load_scenario(a.scenario);
+  Scenario s = prepare(load_scenario(a.scenario));
   if (a.duration_s > 0.0) s.duration = a.duration_s;
   if (a.dt_s > 0.0) s.dt = a.dt_s;
   if (!a.integrator.empty()) {

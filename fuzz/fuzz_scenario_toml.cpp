@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fdmkit/analysis/trim.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/sim/simulation.hpp"
@@ -20,10 +21,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const toml::table t = parse_toml_string(fuzz::as_text(data, size), file);
     try {
-      s = compile_scenario(t, file, nesc);
+      s = prepare(compile_scenario(t, file, nesc));
     } catch (const ModelError& e) {
       if (e.key() != "aircraft") throw;
-      s = compile_scenario(t, top + "/fuzz_input.toml", top);
+      s = prepare(compile_scenario(t, top + "/fuzz_input.toml", top));
     }
   } catch (const ModelError&) {
     return 0;  // the message may name the scenario or the aircraft file it loads

@@ -4,13 +4,14 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
 
 namespace fdmkit::python {
@@ -47,7 +48,7 @@ py::dict run_scenario_py(py::handle source, const std::string& out, double durat
   if (is_path(source)) {
     label = to_path(source);
     py::gil_scoped_release nogil;
-    s = load_scenario(label);
+    s = prepare(load_scenario(label));
   } else {
     s = *scenario_from(source, fs::current_path().string(), py::none(), "<dict>");
     label = s.source_file;
@@ -162,13 +163,13 @@ ScenarioPtr scenario_from(py::handle source, const std::string& base_dir, py::ha
   } else if (is_path(source)) {
     const std::string path = to_path(source);
     py::gil_scoped_release nogil;
-    if (given) s = std::make_shared<Scenario>(compile_scenario(parse_toml_file(path), path, fs::path(path).parent_path().string(), given));
-    else s = std::make_shared<Scenario>(load_scenario(path));
+    if (given) s = std::make_shared<Scenario>(prepare(compile_scenario(parse_toml_file(path), path, fs::path(path).parent_path().string(), given)));
+    else s = std::make_shared<Scenario>(prepare(load_scenario(path)));
   } else {
     toml::table t = dict_to_table(source, file);
     const std::string dir = base_dir.empty() ? fs::current_path().string() : base_dir;
     py::gil_scoped_release nogil;
-    s = std::make_shared<Scenario>(compile_with_inline_aircraft(t, file, dir, given));
+    s = std::make_shared<Scenario>(prepare(compile_with_inline_aircraft(t, file, dir, given)));
   }
   return s;
 }

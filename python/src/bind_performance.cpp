@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
-#include "fdmkit/analysis/performance/parameter_file.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 #include "fdmkit/analysis/performance/point_mass_scenario.hpp"
 #include "fdmkit/analysis/performance/report.hpp"
 #include "fdmkit/io/error.hpp"

@@ -212,18 +212,6 @@ void reject_keys_the_trim_sets(TomlSection& init) {
                        "[initial] gives only lat, lon, alt_msl and psi");
 }
 
-// Solves the scenario's trim and starts the scenario from it. A failed trim names the file.
-void start_from_trim(Scenario& s, const TrimRequest& req, const std::string& file) {
-  TrimResult r;
-  try {
-    r = trim_scenario(s, req);
-  } catch (const TrimError& e) {
-    throw TrimError(e.result(), file + ": [trim]");
-  }
-  apply_trim(s, r);
-  s.trim = std::make_shared<const TrimResult>(std::move(r));
-}
-
 }  // namespace
 
 Scenario compile_scenario(const toml::table& table, const std::string& file, const std::string& base_dir,
@@ -299,14 +287,15 @@ Scenario compile_scenario(const toml::table& table, const std::string& file, con
   }
   for (auto& in : root.sections("input")) parse_input(in, s);
   s.failures = parse_failures(root, *s.aircraft);
-  if (const auto trim_request = parse_trim_section(root)) {
+  // The [trim] section is kept as a request: prepare() (analysis/prepare.hpp) solves it.
+  if (auto trim_request = parse_trim_section(root)) {
     reject_keys_the_trim_sets(*init);
-    start_from_trim(s, *trim_request, file);
+    s.trim_request = std::make_shared<const TrimRequest>(std::move(*trim_request));
   }
 
   // A start below the ground (or below the stop altitude, which is usually the ground) is bad
-  // input, not a run that ends at its first step.
-  const double alt0 = s.initial.position.alt;
+  // input, not a run that ends at its first step. With a [trim], the start is at its altitude.
+  const double alt0 = s.trim_request && s.trim_request->alt_msl_m ? *s.trim_request->alt_msl_m : s.initial.position.alt;
   if (ground_given && alt0 < s.ground_alt_msl)
     init->fail(init->quantity_key("alt_msl", Dim::Length),
                "the initial altitude " + std::to_string(alt0) + " m is below the ground (environment.ground_alt_msl, " +

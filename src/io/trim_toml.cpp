@@ -76,15 +76,6 @@ std::optional<TrimRequest> parse_trim_section(TomlSection& root) {
   return req;
 }
 
-void apply_trim(Scenario& s, const TrimResult& t) {
-  s.initial.position.alt = t.initial.position.alt;
-  s.initial.attitude_N = t.initial.attitude_N;
-  s.initial.v_EB_N = t.initial.v_EB_N;
-  s.initial.w_B = t.initial.w_B;
-  s.initial.rates_frame = t.initial.rates_frame;
-  s.base_controls = t.controls;
-}
-
 std::pair<Scenario, std::optional<TrimRequest>> load_scenario_with_trim(const std::string& path) {
   toml::table table = parse_toml_file(path);
   std::optional<TrimRequest> req;

@@ -2,7 +2,7 @@
 // offset, so a new subsystem adds its states here and reads them through model.layout.
 #include "fdmkit/model/state_layout.hpp"
 
-#include "fdmkit/dynamics/controls.hpp"
+#include "fdmkit/model/controls.hpp"
 #include "fdmkit/model/aircraft_model.hpp"
 
 namespace fdmkit {

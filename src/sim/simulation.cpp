@@ -59,6 +59,10 @@ Simulation::Simulation(const Scenario& s)
       ground_alt_(s.ground_alt_msl),
       turbulence_stream_(s.turbulence_stream),
       failures_(s.failures) {
+  // An unsolved [trim] would silently start the run untrimmed.
+  if (s.trim_request && !s.trim)
+    throw RunError(s.source_file + ": [trim]: the trim is not solved; call prepare(scenario) (analysis/prepare.hpp) "
+                   "before simulating");
   env_.ground_alt_msl = s.ground_alt_msl;  // the Scenario's ground is the gear's ground plane
   if (const auto& spec = env_.wind.turbulence()) {
     const double span = spec->wingspan_m.value_or(model_->reference.span);

@@ -18,6 +18,7 @@
 #include "fdmkit/io/datcom.hpp"
 #include "fdmkit/io/daveml.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "support/bundled_files.hpp"
 
@@ -274,7 +275,7 @@ void load(Base b, const std::string& path) {
     case Base::AircraftWithTank: load_aircraft(path); break;
     case Base::Scenario:
     case Base::ScenarioWithStop:
-    case Base::ScenarioCrossTrack: load_scenario(path); break;
+    case Base::ScenarioCrossTrack: prepare(load_scenario(path)); break;
     case Base::DaveML: load_daveml(path); break;
     case Base::Datcom: io::datcom_to_toml(io::read_datcom_file(path)); break;
     case Base::WindCsv: WindTable::load_csv(path); break;
@@ -340,7 +341,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(catalogue()),
 TEST(BadInputFiles, MissingFilesAreNamed) {
   const std::string missing = "/nonexistent/fdmkit/file";
   for (const auto& load_missing : std::vector<std::function<void()>>{
-           [&] { load_aircraft(missing + ".toml"); }, [&] { load_scenario(missing + ".toml"); },
+           [&] { load_aircraft(missing + ".toml"); }, [&] { prepare(load_scenario(missing + ".toml")); },
            [&] { load_daveml(missing + ".dml"); }, [&] { io::read_datcom_file(missing + ".out"); },
            [&] { WindTable::load_csv(missing + ".csv"); }}) {
     try {

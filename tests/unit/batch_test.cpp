@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/batch.hpp"
 #include "fdmkit/sim/channel_sampler.hpp"
@@ -32,7 +33,7 @@ std::vector<State> perturbed(const Scenario& s, int n) {
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Batch, BitIdenticalToSingleRunsForAnyThreadCount) {
-  const Scenario s = load_scenario(kCruise);
+  const Scenario s = prepare(load_scenario(kCruise));
   const int n = 5, steps = 120, every = 6;
   const std::vector<State> x0 = perturbed(s, n);
   BatchInputs in{&s.inputs, {}};
@@ -74,7 +75,7 @@ TEST(Batch, BitIdenticalToSingleRunsForAnyThreadCount) {
 }
 
 TEST(Batch, StoppedRunsAreNanAfterTheirLastStep) {
-  const Scenario s = load_scenario(kBallistic);
+  const Scenario s = prepare(load_scenario(kBallistic));
   std::vector<State> x0(2, Simulation(s).state());
   for (int k = 3; k < 6; ++k) x0[1].x[k] *= 0.5;
   BatchOptions o;
@@ -92,7 +93,7 @@ TEST(Batch, StoppedRunsAreNanAfterTheirLastStep) {
 }
 
 TEST(Batch, SimulationBatchStepsLikeSingleRuns) {
-  const Scenario s = load_scenario(kCruise);
+  const Scenario s = prepare(load_scenario(kCruise));
   SimulationBatch b(s, 3, 2);
   const double thr[3] = {0.4, 0.6, 0.8};
   b.set_control(Control::Throttle, thr, 1);
@@ -117,7 +118,7 @@ TEST(Batch, SimulationBatchStepsLikeSingleRuns) {
 }
 
 TEST(Batch, RejectsInconsistentSizes) {
-  const Scenario s = load_scenario(kCruise);
+  const Scenario s = prepare(load_scenario(kCruise));
   const std::vector<State> x0(3, Simulation(s).state());
   BatchOptions o;
   EXPECT_THROW(simulate_batch(s.aircraft, s.env, x0, {nullptr, {s.base_controls, s.base_controls}}, s.dt, 1, o),

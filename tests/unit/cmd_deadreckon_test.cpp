@@ -10,8 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "support/aerosonde_flight.hpp"
 #include "support/cli_runner.hpp"
 
@@ -31,7 +32,7 @@ class DeadreckonCli : public ::testing::Test {
     f.rate_hz = 50.0;
     f.sensors = "gps_rate_hz = 2\ngyro_noise_degps = 0.1\n";
     f.csv = dir.file("flight.csv");
-    run_scenario(load_scenario(dir.write("flight.toml", testing::aerosonde_scenario(f))));
+    run_scenario(prepare(load_scenario(dir.write("flight.toml", testing::aerosonde_scenario(f)))));
     csv = f.csv;
   }
   testing::TempDir dir{"cmd_deadreckon"};

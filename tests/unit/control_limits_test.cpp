@@ -10,10 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "fdmkit/dynamics/actuators.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
 #include "support/bundled_files.hpp"
 #include "support/csv_table.hpp"
@@ -55,7 +56,7 @@ void expect_limits_held(const std::string& csv, double reach = 1e-12) {
 
 TEST(ControlLimits, A200DegDoubletKeepsTheElevatorInsideItsLimitsAndIsReportedSaturated) {
   testing::TempDir dir("control_limits");
-  const Scenario s = load_scenario(cruise_with_doublet(dir, 200.0));
+  const Scenario s = prepare(load_scenario(cruise_with_doublet(dir, 200.0)));
   const RunSummary r = run_scenario(s);
   EXPECT_EQ(r.status, StepStatus::Ok);
   expect_limits_held(r.csv_path);
@@ -74,7 +75,7 @@ TEST(ControlLimits, AnActuatedElevatorStopsAtItsLimitsToo) {
   std::string a = read_text(source_dir() + "/aircraft/aerosonde.toml");
   a = replace_line(a, "elevator_limits_deg =", "elevator_limits_deg = [-30.0, 30.0]\nelevator_rate_limit_degps = 600.0");
   const std::string aircraft = dir.write("a.toml", a);
-  const Scenario s = load_scenario(cruise_with_doublet(dir, 200.0, aircraft));
+  const Scenario s = prepare(load_scenario(cruise_with_doublet(dir, 200.0, aircraft)));
   ASSERT_GE(s.aircraft->layout.actuator[int(Control::Elevator)], 0);
   const RunSummary r = run_scenario(s);
   EXPECT_EQ(r.status, StepStatus::Ok);
@@ -84,14 +85,14 @@ TEST(ControlLimits, AnActuatedElevatorStopsAtItsLimitsToo) {
 
 TEST(ControlLimits, ADoubletInsideTheLimitsIsNotSaturated) {
   testing::TempDir dir("control_limits_inside");
-  const RunSummary r = run_scenario(load_scenario(cruise_with_doublet(dir, 2.0)));
+  const RunSummary r = run_scenario(prepare(load_scenario(cruise_with_doublet(dir, 2.0))));
   for (double v : r.saturated_s) EXPECT_EQ(v, 0.0);
 }
 
 TEST(ControlLimits, ABaseControlPastTheLimitsIsHeldAtTheStopAndCounted) {
   // The path of UDP, Python set_control and batch controls: the base controls.
   testing::TempDir dir("control_limits_base");
-  const Scenario s = load_scenario(cruise_with_doublet(dir, 2.0));
+  const Scenario s = prepare(load_scenario(cruise_with_doublet(dir, 2.0)));
   Simulation sim(s);
   Controls u = sim.base_controls();
   u[Control::Elevator] = units::deg(-200.0);
@@ -114,7 +115,7 @@ TEST(ControlLimits, ABaseControlPastTheLimitsIsHeldAtTheStopAndCounted) {
 TEST(ControlLimits, TheTrimDiagnosisStillSeesPastTheLimits) {
   // The model copy of the trim diagnosis lets a command through past the limits; the flight
   // model does not.
-  const Scenario s = load_scenario(source_dir() + "/scenarios/aerosonde_cruise.toml");
+  const Scenario s = prepare(load_scenario(source_dir() + "/scenarios/aerosonde_cruise.toml"));
   AircraftModel unlimited = *s.aircraft;
   unlimited.enforce_control_limits = false;
   Controls u;

@@ -13,9 +13,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/divergence.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "support/bundled_files.hpp"
 #include "support/cli_runner.hpp"
 
@@ -54,7 +55,7 @@ double pitch_damping_lambda() {
 
 TEST(Divergence, TheReportNamesTheLastFiniteTimeAndAStepInsideTheStabilityLimit) {
   const Diverging d;
-  const Scenario s = load_scenario(d.scenario);
+  const Scenario s = prepare(load_scenario(d.scenario));
   // The last finite time, by stepping the same scenario.
   double t_last = -1.0;
   {
@@ -111,7 +112,7 @@ TEST(Divergence, TheCommandPrintsTheLastFiniteStateAndExitsWithOne) {
 TEST(Divergence, TheFastestModeOfTheBundledAerosondeIsFarInsideTheStep) {
   // The unmodified aircraft: the pitch damping alone gives |lambda| ~ 5 rad/s; its fastest mode
   // (the roll subsidence or short period, a few rad/s to some tens) allows steps of 0.05 s and more.
-  const Scenario s = load_scenario(source_dir() + "/scenarios/aerosonde_cruise.toml");
+  const Scenario s = prepare(load_scenario(source_dir() + "/scenarios/aerosonde_cruise.toml"));
   Simulation sim(s);
   const FastestMode m = fastest_mode(sim.model(), sim.environment(), sim.state(), sim.controls(), 0.0);
   ASSERT_TRUE(m.found);

@@ -18,6 +18,7 @@
 #include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
 

@@ -12,6 +12,7 @@
 
 #include "fdmkit/analysis/performance/report.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {

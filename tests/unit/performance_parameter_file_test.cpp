@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "fdmkit/analysis/performance/parameter_file.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 #include "fdmkit/io/error.hpp"
 
 namespace fdmkit::performance {

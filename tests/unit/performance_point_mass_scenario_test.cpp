@@ -14,6 +14,7 @@
 
 #include "fdmkit/analysis/performance/point_mass_scenario.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 
 namespace {
 

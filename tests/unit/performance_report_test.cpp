@@ -11,6 +11,7 @@
 #include "fdmkit/analysis/performance/report.hpp"
 #include "fdmkit/env/atmosphere.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 #include "performance_test_models.hpp"
 
 namespace {

@@ -11,7 +11,7 @@
 
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/udp_socket.hpp"
-#include "fdmkit/sim/realtime_run.hpp"
+#include "fdmkit/run/realtime_run.hpp"
 #include "support/bundled_files.hpp"
 #include "support/csv_table.hpp"
 

@@ -10,10 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "fdmkit/analysis/trim.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
 #include "support/bundled_files.hpp"
 
@@ -24,11 +25,11 @@ using testing::source_dir;
 
 Scenario from_text(const std::string& text, const std::string& name = "trimmed.toml") {
   const std::string path = source_dir() + "/scenarios/" + name;
-  return compile_scenario(parse_toml_string(text, path), path, source_dir() + "/scenarios");
+  return prepare(compile_scenario(parse_toml_string(text, path), path, source_dir() + "/scenarios"));
 }
 
 TEST(ScenarioTrim, TheRunStartsInEquilibrium) {
-  const Scenario s = load_scenario(source_dir() + "/scenarios/aerosonde_trim.toml");
+  const Scenario s = prepare(load_scenario(source_dir() + "/scenarios/aerosonde_trim.toml"));
   ASSERT_TRUE(s.trim);
   EXPECT_TRUE(s.trim->converged);
   EXPECT_EQ(s.base_controls[Control::Elevator], s.trim->elevator_rad);
@@ -53,7 +54,7 @@ TEST(ScenarioTrim, SteadyWindIsAddedToTheAirRelativeTrim) {
   text = testing::replace_line(text, "severity =", "", true);
   text = testing::replace_line(text, "seed =", "", true);
   const std::string dir = source_dir() + "/scenarios/turbulence";
-  const Scenario s = compile_scenario(parse_toml_string(text, dir + "/calm.toml"), dir + "/calm.toml", dir);
+  const Scenario s = prepare(compile_scenario(parse_toml_string(text, dir + "/calm.toml"), dir + "/calm.toml", dir));
   ASSERT_TRUE(s.trim);
   // Air-relative velocity from the trimmed angles (Euler 3-2-1, by hand), plus 5 m/s from the west.
   const double a = s.trim->alpha_rad, b = s.trim->beta_rad, ph = s.trim->phi_rad, th = s.trim->theta_rad,
@@ -104,7 +105,7 @@ TEST(ScenarioTrim, AFailedTrimNamesTheFileAndSaysWhy) {
 
 TEST(ScenarioTrim, TheSidecarRecordsTheTrim) {
   testing::TempDir dir("scenario_trim");
-  Scenario s = load_scenario(source_dir() + "/scenarios/navion_trim.toml");
+  Scenario s = prepare(load_scenario(source_dir() + "/scenarios/navion_trim.toml"));
   s.duration = 0.1;
   s.output.file = dir.file("navion.csv");
   const RunSummary r = run_scenario(s);

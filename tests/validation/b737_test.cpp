@@ -18,6 +18,7 @@
 #include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/datcom.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
 #include "support/bundled_files.hpp"
@@ -30,7 +31,7 @@ constexpr double kG = 9.80665, kPi = 3.14159265358979323846;
 std::string path(const std::string& rel) { return testing::source_dir() + "/" + rel; }
 
 TEST(B737, TrimsAtThePublishedCruiseCondition) {
-  const Scenario s = load_scenario(path("scenarios/b737_cruise.toml"));
+  const Scenario s = prepare(load_scenario(path("scenarios/b737_cruise.toml")));
   ASSERT_TRUE(s.trim) << "the scenario should carry its [trim]";
   const TrimResult& t = *s.trim;
   for (const auto& res : t.residuals) EXPECT_LT(std::abs(res.value), 1e-8) << res.name;
@@ -56,7 +57,7 @@ TEST(B737, TrimsAtThePublishedCruiseCondition) {
 }
 
 TEST(B737, CruiseModesAreStableAndThePhugoidIsLanchesters) {
-  const Scenario s = load_scenario(path("scenarios/b737_cruise.toml"));
+  const Scenario s = prepare(load_scenario(path("scenarios/b737_cruise.toml")));
   ASSERT_TRUE(s.trim);
   const TrimResult& t = *s.trim;
   const auto all = modes(linearize(*s.aircraft, t.env, t.state, t.controls));

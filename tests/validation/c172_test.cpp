@@ -20,6 +20,7 @@
 #include "fdmkit/analysis/linearize.hpp"
 #include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
 #include "fdmkit/sim/simulation.hpp"
@@ -49,7 +50,7 @@ struct Roll {
 };
 
 Roll fly(const std::string& scenario) {
-  const Scenario s = load_scenario(path("scenarios/" + scenario));
+  const Scenario s = prepare(load_scenario(path("scenarios/" + scenario)));
   Simulation sim(s);
   Roll r;
   bool was_on = sim.evaluate_now().gear.on_ground > 0;
@@ -105,7 +106,7 @@ TEST(C172, TakeoffGroundRollAgainstThePoh) {
 // The climb at full throttle and V_y, flaps up, from the trim with the throttle held at 1 and the
 // flight path free (30 m up, clear of the fixed gear: 0.3 % less dense than sea level).
 TEST(C172, ClimbRateAgainstThePoh) {
-  const Scenario s = load_scenario(path("scenarios/c172_cruise.toml"));
+  const Scenario s = prepare(load_scenario(path("scenarios/c172_cruise.toml")));
   TrimRequest req;
   req.kind = TrimKind::Climb;
   req.airspeed_kind = AirspeedKind::Cas;
@@ -139,7 +140,7 @@ TEST(C172, StallSpeedsFromFdmkitPerfAgainstThePoh) {
 // At rest: each strut carries its share of the weight by the lever rule about the CG (nose share
 // W b_m / (b_n + b_m)), and compresses by that share over its stiffness.
 TEST(C172, StaticGearDeflectionIsWeightShareOverStiffness) {
-  const Scenario s = load_scenario(path("scenarios/c172_ground.toml"));  // brakes on, engine idle
+  const Scenario s = prepare(load_scenario(path("scenarios/c172_ground.toml")));  // brakes on, engine idle
   ASSERT_TRUE(s.trim) << "the scenario should carry its on-ground [trim]";
   const TrimResult& t = *s.trim;
   ASSERT_TRUE(t.converged) << t.reason;
@@ -179,7 +180,7 @@ TEST(C172, LandingComesToRestOnTheRunway) {
 // The trimmed cruise of scenarios/c172_cruise.toml: lift balances the weight (CL = W / (q S),
 // closed form) and every mode is stable.
 TEST(C172, CruiseTrimsAndItsModesAreStable) {
-  const Scenario s = load_scenario(path("scenarios/c172_cruise.toml"));
+  const Scenario s = prepare(load_scenario(path("scenarios/c172_cruise.toml")));
   ASSERT_TRUE(s.trim) << "the scenario should carry its [trim]";
   const TrimResult& t = *s.trim;
   for (const auto& res : t.residuals) EXPECT_LT(std::abs(res.value), 1e-8) << res.name;

@@ -12,6 +12,7 @@
 #include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/dynamics/propulsion.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/simulation.hpp"
 #include "support/bundled_files.hpp"
@@ -25,7 +26,7 @@ double failure_time(const Simulation& sim, double at_time_s) {
 }
 
 TEST(EngineFailureScenarios, Boeing737FailedEngineSpoolsDownWithItsTimeConstant) {
-  const Scenario s = load_scenario(testing::source_dir() + "/scenarios/b737_engine_out.toml");
+  const Scenario s = prepare(load_scenario(testing::source_dir() + "/scenarios/b737_engine_out.toml"));
   ASSERT_EQ(s.failures.size(), 1u);
   const Engine& left = s.aircraft->engines[0];
   ASSERT_EQ(left.name, "left");
@@ -52,7 +53,7 @@ TEST(EngineFailureScenarios, Boeing737FailedEngineSpoolsDownWithItsTimeConstant)
 }
 
 TEST(EngineFailureScenarios, CessnaPropellerWindmillsWhereItsPowerCoefficientVanishes) {
-  const Scenario s = load_scenario(testing::source_dir() + "/scenarios/c172_engine_failure.toml");
+  const Scenario s = prepare(load_scenario(testing::source_dir() + "/scenarios/c172_engine_failure.toml"));
   const Engine& e = s.aircraft->engines[0];
   ASSERT_EQ(e.type, EngineType::PistonPropeller);
   const PropellerModel& prop = e.propeller;

@@ -11,8 +11,9 @@
 #include <filesystem>
 #include <string>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "support/fp_traps.hpp"
 #include "support/nesc_compare.hpp"
 
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 void check_case(const std::string& case_id) {
   const std::string scenario = std::string(FDMKIT_SOURCE_DIR) + "/scenarios/nesc/atmos_" + case_id + ".toml";
-  Scenario s = load_scenario(scenario);
+  Scenario s = prepare(load_scenario(scenario));
   const fs::path out = fs::temp_directory_path() / ("fdmkit_nesc_" + case_id + ".csv");
   s.output.file = out.string();
   s.output.columns.clear();

@@ -25,9 +25,10 @@
 
 #include "fdmkit/dynamics/daveml_eval.hpp"
 #include "fdmkit/env/geodesy.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
 #include "support/fp_traps.hpp"
 #include "support/nesc_compare.hpp"
@@ -44,7 +45,7 @@ std::string scenario_path(const std::string& id) {
 }
 
 testing::CsvTable fly(const std::string& id) {
-  Scenario s = load_scenario(scenario_path(id));
+  Scenario s = prepare(load_scenario(scenario_path(id)));
   const fs::path out = fs::temp_directory_path() / ("fdmkit_nesc_f16_" + id + "_" + std::to_string(::getpid()) + ".csv");
   s.output.file = out.string();
   s.output.columns.clear();
@@ -189,7 +190,7 @@ TEST(NescF16, Case16CircleEquatorDateLine) {
 // local level frame vanish at the initial state, evaluated with the law engaged (13.x: trimmed so)
 // or with its SAS and autopilot off (15, 16: trimmed so, engaged at the first step).
 void check_trim(const std::string& id, bool law_engaged) {
-  Scenario s = load_scenario(scenario_path(id));
+  Scenario s = prepare(load_scenario(scenario_path(id)));
   if (!law_engaged) {
     auto dm = std::make_shared<DaveMLModel>(*s.aircraft->daveml);
     for (const char* flag : {"stabilityAugmentationOn_disc", "autopilotOn_disc"}) {

@@ -17,9 +17,10 @@
 #include <string>
 
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
-#include "fdmkit/nav/dead_reckoning.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/analysis/dead_reckoning.hpp"
+#include "fdmkit/run/run.hpp"
 #include "support/aerosonde_flight.hpp"
 #include "support/csv_table.hpp"
 
@@ -54,7 +55,7 @@ std::unique_ptr<Flight> fly(const std::string& sensors, const std::string& extra
   a.csv = f->dir.file("flight.csv");
   a.columns = kColumns;
   const std::string path = f->dir.write("flight.toml", testing::aerosonde_scenario(a));
-  f->scenario = load_scenario(path);
+  f->scenario = prepare(load_scenario(path));
   const RunSummary r = run_scenario(f->scenario);
   EXPECT_EQ(r.status, StepStatus::Ok);
   f->csv = a.csv;

@@ -18,7 +18,7 @@
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
 #include "support/bundled_files.hpp"
 #include "support/csv_table.hpp"

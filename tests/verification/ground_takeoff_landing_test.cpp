@@ -15,6 +15,7 @@
 
 #include <cmath>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
 #include "fdmkit/sim/simulation.hpp"
@@ -47,7 +48,7 @@ struct Track {
 };
 
 Track fly(const std::string& name, double ground) {
-  const Scenario s = load_scenario(testing::source_dir() + "/scenarios/" + name);
+  const Scenario s = prepare(load_scenario(testing::source_dir() + "/scenarios/" + name));
   Simulation sim(s);
   Track tr;
   bool was_on = sim.evaluate_now().gear.on_ground > 0;
@@ -124,7 +125,7 @@ TEST(GroundTakeoffLanding, LandingComesToRestOnTheRunway) {
   ASSERT_GT(tr.t_stop, 0.0) << "did not stop";
   // The file's gear: nose 1.80 m ahead of the CG, mains 0.35 m behind, contact points 1.25 m
   // below it, less the static compression (about 8 cm).
-  const AircraftModelPtr m = load_scenario(testing::source_dir() + "/scenarios/navion_landing.toml").aircraft;
+  const AircraftModelPtr m = prepare(load_scenario(testing::source_dir() + "/scenarios/navion_landing.toml")).aircraft;
   const double b_n = m->gear[0].position_B.x(), b_m = -m->gear[1].position_B.x();
   const double k_sum = m->gear[0].spring + m->gear[1].spring + m->gear[2].spring;
   const double h = m->gear[1].position_B.z() - kWeight / k_sum;

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/udp_socket.hpp"
 #include "support/aerosonde_flight.hpp"
@@ -54,7 +55,7 @@ TEST(RealtimeEndToEnd, FlightGearStreamMatchesTheTruthAndAControlDatagramFliesTh
   f.csv = dir.file("flight.csv");
   const std::string scenario = dir.write("flight.toml", testing::aerosonde_scenario(f));
   // The trimmed elevator the run starts with (its [trim]), from the same loader the command uses.
-  const double trim_elevator = load_scenario(scenario).base_controls[Control::Elevator];
+  const double trim_elevator = prepare(load_scenario(scenario)).base_controls[Control::Elevator];
 
   io::UdpReceiver fg(0);  // FlightGear's end
   std::uint16_t control_port;

@@ -16,6 +16,7 @@
 #include <string>
 #include <utility>
 
+#include "fdmkit/analysis/prepare.hpp"  // apply_trim
 #include "fdmkit/analysis/trim.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/sim/scenario.hpp"
@@ -25,10 +26,6 @@ namespace fdmkit {
 // Reads the [trim] section of a scenario's root section; nullopt when there is none. The
 // controls the trim does not solve for come from the scenario's [controls] (trim_scenario).
 std::optional<TrimRequest> parse_trim_section(TomlSection& root);
-
-// Sets the scenario's initial condition (attitude, velocity, rates, altitude; latitude and
-// longitude stay) and base controls from a trim.
-void apply_trim(Scenario& s, const TrimResult& trim);
 
 // Loads the scenario without solving its [trim] section (the analysis commands solve it
 // themselves, or linearise about the untrimmed initial state) and returns that section's request.

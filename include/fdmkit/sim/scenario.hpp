@@ -14,7 +14,8 @@
 
 namespace fdmkit {
 
-struct TrimResult;  // analysis/trim.hpp
+struct TrimRequest;  // analysis/trim_request.hpp
+struct TrimResult;   // analysis/trim.hpp
 
 enum class RatesFrame { Inertial, Earth, Ned };
 
@@ -49,10 +50,12 @@ struct Scenario {
   double ground_alt_msl = 0.0;        // terrain height under the aircraft (turbulence uses AGL)
   std::uint64_t turbulence_stream = 0;  // independent stream per aircraft of a batch
   OutputSpec output;
-  // The trim the run starts from (the [trim] section), nullptr when there is none. The loader
-  // solves it and sets `initial` and `base_controls` from it, so every front end (run, batch,
-  // Monte Carlo, Python, real time) starts from this one trim.
-  std::shared_ptr<const TrimResult> trim;
+  // The [trim] section as read, nullptr when there is none. prepare() (analysis/prepare.hpp)
+  // solves it, sets `initial` and `base_controls` from it and records the result in `trim`;
+  // every front end (run, batch, Monte Carlo, Python, real time) calls it, so all start from this
+  // one trim. A Simulation refuses a scenario whose request is not solved.
+  std::shared_ptr<const TrimRequest> trim_request;
+  std::shared_ptr<const TrimResult> trim;  // the solved trim the run starts from
   std::optional<SensorSpec> sensors;  // [sensors]: their columns are added to the CSV
   std::vector<EngineFailureSpec> failures;  // [[failure]]: latched in the engines' sub-states
 };

@@ -8,9 +8,7 @@
 #include <map>
 
 #include "fdmkit/analysis/performance/performance.hpp"
-#include "fdmkit/analysis/performance/parameter_file.hpp"
-#include "fdmkit/io/error.hpp"
-#include "fdmkit/io/toml_reader.hpp"
+#include "fdmkit/base/error.hpp"
 #include "fdmkit/math/units.hpp"
 
 namespace fdmkit::performance {
@@ -490,20 +488,6 @@ const std::vector<std::string>& report_kinds() {
 PerformanceSource performance_source(PerformanceModel model) {
   PerformanceSource s;
   s.model = std::move(model);
-  return s;
-}
-
-PerformanceSource load_performance_source(const std::string& path, double temperature_offset_k) {
-  PerformanceSource s;
-  s.temperature_offset_k = temperature_offset_k;
-  const toml::table t = parse_toml_file(path);
-  if (performance_file_kind(t, path) == PerformanceFileKind::aircraft) {
-    AircraftPerformance ap = load_aircraft_performance(path, Atmosphere(temperature_offset_k));
-    s.model = std::move(ap.model);
-    s.aircraft = std::move(ap.info);
-  } else {
-    s.model = load_performance_model(path);
-  }
   return s;
 }
 

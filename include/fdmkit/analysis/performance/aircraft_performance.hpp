@@ -22,8 +22,6 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "fdmkit/analysis/performance/data_range.hpp"
 #include "fdmkit/analysis/performance/performance_model.hpp"
 #include "fdmkit/dynamics/controls.hpp"
@@ -92,17 +90,5 @@ PitchTrimPoint pitch_trim_at_alpha(const AircraftModel& model, double tas_mps, d
 // used for Mach and density in the hooks).
 AircraftPerformance performance_from_aircraft(AircraftModelPtr aircraft, const Atmosphere& atm,
                                               const AircraftPerformanceOptions& options);
-
-// Reads the optional [performance] section (unit-suffixed keys; unknown keys rejected).
-AircraftPerformanceOptions read_performance_section(const toml::table& aircraft_file,
-                                                    const std::string& file);
-
-// Loads an aircraft file (TOML or DAVE-ML-backed TOML) with its [performance] section.
-AircraftPerformance load_aircraft_performance(const std::string& path, const Atmosphere& atm = Atmosphere());
-
-// A parameter set (weight_n at the top level) or an aircraft file ([mass], [daveml], [aero] ...)?
-// Throws ModelError when it is neither.
-enum class PerformanceFileKind { parameter_set, aircraft };
-PerformanceFileKind performance_file_kind(const toml::table& t, const std::string& file);
 
 }  // namespace fdmkit::performance

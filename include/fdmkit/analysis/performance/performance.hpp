@@ -3,7 +3,6 @@
 #include "fdmkit/analysis/performance/climb.hpp"
 #include "fdmkit/analysis/performance/glide.hpp"
 #include "fdmkit/analysis/performance/manoeuvre.hpp"
-#include "fdmkit/analysis/performance/parameter_file.hpp"
 #include "fdmkit/analysis/performance/performance_model.hpp"
 #include "fdmkit/analysis/performance/point_mass.hpp"
 #include "fdmkit/analysis/performance/range_endurance.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The point-mass performance model: the handful of numbers (or callbacks) that steady-flight,
 // range, glide, manoeuvre and V-n analyses need. Two ways to fill it:
-//  (1b) from a short parameter set (parameter_file.hpp): parabolic drag polar CD = CD0 + k CL^2,
+//  (1b) from a short parameter set (io/performance_toml.hpp): parabolic drag polar CD = CD0 + k CL^2,
 //       k = 1/(pi e AR), jet or propeller thrust lapse, constant specific fuel consumption;
 //  (1a) from a full aircraft model: set the callbacks in `hooks` (drag coefficient, CLmax,
 //       thrust available, fuel flow), each taken from the trimmed model, and fill the scalars

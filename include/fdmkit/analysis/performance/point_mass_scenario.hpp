@@ -1,5 +1,6 @@
 #pragma once
-// Scenarios for the 2-D point-mass model (point_mass.hpp): a TOML file with model = "point_mass",
+// Scenarios for the 2-D point-mass model (point_mass.hpp), read from a TOML file with
+// model = "point_mass" (io/performance_toml.hpp):
 // the performance model (a parameter set or an aircraft file, as `fdmkit perf` takes), the
 // initial speed, flight-path angle, altitude and mass, a schedule of thrust fraction and CL (or
 // angle of attack) over time, the duration and the step. Run by `fdmkit perf simulate`; the
@@ -43,11 +44,6 @@ struct PointMassScenario {
   std::optional<double> stop_at_alt_m;  // end the run on reaching this altitude going down
   std::string csv;                      // output file (relative to the working directory), or ""
 };
-
-// Throws ModelError naming the file, line and key for bad input.
-PointMassScenario load_point_mass_scenario(const std::string& path);
-// Is this TOML table a point-mass scenario (model = "point_mass")?
-bool is_point_mass_scenario(const toml::table& t);
 
 struct PointMassRecord {
   double time_s, tas_mps, gamma_rad, x_m, alt_m, mass_kg, thrust_frac, thrust_n, cl, cd;

@@ -3,7 +3,8 @@
 // fdmkit.perf: one JSON object per kind with unit-suffixed keys (the keys perf_plots.py reads).
 // Kinds: thrust-curve, power-curve, stall, ld, range, endurance, glide, turn, pullup, vn, climb,
 // ceiling. The model comes from a parameter set (route 1b) or a full aircraft model (route 1a);
-// load_performance_source reads either, and the report says which in model.from_aircraft.
+// load_performance_source (io/performance_toml.hpp) reads either, and the report says which in
+// model.from_aircraft.
 #include <limits>
 #include <optional>
 #include <string>
@@ -54,8 +55,6 @@ struct PerformanceSource {
   double temperature_offset_k = 0;                  // the atmosphere the aircraft hooks use
 };
 
-// Reads a parameter set or an aircraft file (performance_file_kind tells which).
-PerformanceSource load_performance_source(const std::string& path, double temperature_offset_k = 0);
 PerformanceSource performance_source(PerformanceModel model);  // a parameter set already read
 
 const std::vector<std::string>& report_kinds();

@@ -1,4 +1,4 @@
-#include "fdmkit/dynamics/controls.hpp"
+#include "fdmkit/model/controls.hpp"
 
 namespace fdmkit {
 

@@ -1,4 +1,4 @@
-#include "fdmkit/sim/realtime_run.hpp"
+#include "fdmkit/run/realtime_run.hpp"
 
 #include <algorithm>
 #include <chrono>

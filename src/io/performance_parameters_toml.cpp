@@ -1,6 +1,6 @@
 // TOML performance parameter sets: read every key with its line, check its type, convert the
 // units written in the key to SI, and leave the value checks to validate().
-#include "fdmkit/analysis/performance/parameter_file.hpp"
+#include "fdmkit/io/performance_toml.hpp"
 
 #include <toml++/toml.h>
 
@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "fdmkit/io/error.hpp"
+#include "fdmkit/base/error.hpp"
 #include "fdmkit/math/units.hpp"
 
 namespace fdmkit::performance {

@@ -1,4 +1,4 @@
-#include "fdmkit/nav/dead_reckoning.hpp"
+#include "fdmkit/analysis/dead_reckoning.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 
 #include <chrono>
 #include <cmath>
