@@ -1,5 +1,5 @@
-// A scenario with a [trim] section starts from that trim: the loader solves it, the run starts in
-// equilibrium (a fixed point of the dynamics, checked here by flying it), steady wind is added to
+// A scenario with a [trim] section starts from that trim: the loader keeps the request and
+// prepare() solves it (a Simulation refuses it unsolved), the run starts in equilibrium (a fixed point of the dynamics, checked here by flying it), steady wind is added to
 // the air-relative trim, a round rotating Earth gets the same air data, a failed trim names the
 // file and says why, and the sidecar records the trim.
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
+#include "fdmkit/io/trim_toml.hpp"
 #include "fdmkit/math/units.hpp"
 #include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
@@ -101,6 +102,37 @@ TEST(ScenarioTrim, AFailedTrimNamesTheFileAndSaysWhy) {
     EXPECT_NE(msg.find("below the stall speed"), std::string::npos) << msg;
     EXPECT_EQ(e.result().failure, TrimFailure::BelowStall);
   }
+}
+
+// Parse, compile, prepare: the loader only reads the [trim] section (the [initial] state stays as
+// written: at rest, level); prepare() starts from the trim the analysis commands solve for the
+// same request (load_scenario_with_trim + trim_scenario); a Simulation refuses the unsolved one.
+TEST(ScenarioTrim, TheLoaderKeepsTheRequestAndPrepareSolvesIt) {
+  const std::string path = source_dir() + "/scenarios/aerosonde_trim.toml";
+  const Scenario loaded = load_scenario(path);
+  ASSERT_TRUE(loaded.trim_request);
+  EXPECT_FALSE(loaded.trim);
+  EXPECT_EQ(loaded.initial.attitude_N.theta, 0.0);
+  EXPECT_TRUE(loaded.initial.v_EB_N.isZero(0.0));
+  try {
+    Simulation sim(loaded);
+    FAIL() << "an unprepared [trim] was flown";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("prepare(scenario)"), std::string::npos) << e.what();
+  }
+
+  auto [untrimmed, request] = load_scenario_with_trim(path);
+  ASSERT_TRUE(request);
+  const TrimResult direct = trim_scenario(untrimmed, *request);
+  const Scenario s = prepare(loaded);
+  ASSERT_TRUE(s.trim);
+  EXPECT_TRUE(s.trim->state.x == direct.state.x);
+  EXPECT_EQ(s.base_controls.u, direct.controls.u);
+  EXPECT_TRUE(s.initial.v_EB_N == direct.initial.v_EB_N);
+  EXPECT_EQ(s.initial.attitude_N.theta, direct.initial.attitude_N.theta);
+  const Scenario again = prepare(s);  // prepared once: returned as it is
+  EXPECT_EQ(again.trim.get(), s.trim.get());
+  EXPECT_NO_THROW(Simulation{s});
 }
 
 TEST(ScenarioTrim, TheSidecarRecordsTheTrim) {

@@ -8,7 +8,8 @@
 
 namespace fdmkit {
 
-// Loads a scenario and the aircraft it names (a path relative to the scenario file).
+// Loads a scenario and the aircraft it names (a path relative to the scenario file). A [trim]
+// section is read into Scenario::trim_request, not solved: prepare() (analysis/prepare.hpp) does.
 Scenario load_scenario(const std::string& path);
 // From a parsed table; `base_dir` resolves relative paths, `file` labels errors. With
 // `aircraft` given, that compiled model is used and the table's `aircraft` key is not read (it
