@@ -11,8 +11,8 @@
 
 #include "cli_util.hpp"
 #include "command_registry.hpp"
-#include "fdmkit/analysis/compare.hpp"
-#include "fdmkit/analysis/compare_json.hpp"
+#include "fdmkit/io/compare.hpp"
+#include "fdmkit/io/compare_json.hpp"
 #include "fdmkit/io/error.hpp"
 #include "python_module.hpp"
 

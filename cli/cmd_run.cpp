@@ -10,12 +10,14 @@
 #include "file_kind_check.hpp"
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/jsbsim_aircraft.hpp"
 #include "fdmkit/io/jsbsim_script_reader.hpp"
+#include "fdmkit/run/jsbsim_script_run.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/realtime_run.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/realtime_run.hpp"
+#include "fdmkit/run/run.hpp"
 
 namespace fdmkit::cli {
 namespace {
@@ -139,7 +141,7 @@ void run_command(const RunArgs& a) {
   if (is_jsbsim_file(a.scenario, "fdm_config"))
     throw ModelError(a.scenario, 0, "", "this is a JSBSim aircraft; fdmkit run takes a JSBSim script (<runscript>) that uses it, "
                                         "and fdmkit check takes the aircraft");
-  Scenario s = load_scenario(a.scenario);
+  Scenario s = prepare(load_scenario(a.scenario));
   if (a.duration_s > 0.0) s.duration = a.duration_s;
   if (a.dt_s > 0.0) s.dt = a.dt_s;
   if (!a.integrator.empty()) {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "fdmkit/analysis/compare.hpp"
+#include "fdmkit/io/compare.hpp"
 #include "fdmkit/io/csv_table.hpp"
 #include "fuzz_common.hpp"
 

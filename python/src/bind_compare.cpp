@@ -3,8 +3,8 @@
 #include <optional>
 
 #include "bindings.hpp"
-#include "fdmkit/analysis/compare.hpp"
-#include "fdmkit/analysis/compare_json.hpp"
+#include "fdmkit/io/compare.hpp"
+#include "fdmkit/io/compare_json.hpp"
 #include "fdmkit/io/error.hpp"
 
 namespace fdmkit::python {

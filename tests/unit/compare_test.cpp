@@ -13,7 +13,7 @@
 
 #include <fmt/format.h>
 
-#include "fdmkit/analysis/compare.hpp"
+#include "fdmkit/io/compare.hpp"
 #include "fdmkit/io/csv_table.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/sim/output_channels.hpp"

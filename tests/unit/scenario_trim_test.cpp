@@ -1,5 +1,5 @@
-// A scenario with a [trim] section starts from that trim: the loader solves it, the run starts in
-// equilibrium (a fixed point of the dynamics, checked here by flying it), steady wind is added to
+// A scenario with a [trim] section starts from that trim: the loader keeps the request and
+// prepare() solves it (a Simulation refuses it unsolved), the run starts in equilibrium (a fixed point of the dynamics, checked here by flying it), steady wind is added to
 // the air-relative trim, a round rotating Earth gets the same air data, a failed trim names the
 // file and says why, and the sidecar records the trim.
 #include <gtest/gtest.h>
@@ -10,10 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "fdmkit/analysis/trim.hpp"
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
+#include "fdmkit/io/trim_toml.hpp"
 #include "fdmkit/math/units.hpp"
-#include "fdmkit/sim/run.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
 #include "support/bundled_files.hpp"
 
@@ -24,11 +26,11 @@ using testing::source_dir;
 
 Scenario from_text(const std::string& text, const std::string& name = "trimmed.toml") {
   const std::string path = source_dir() + "/scenarios/" + name;
-  return compile_scenario(parse_toml_string(text, path), path, source_dir() + "/scenarios");
+  return prepare(compile_scenario(parse_toml_string(text, path), path, source_dir() + "/scenarios"));
 }
 
 TEST(ScenarioTrim, TheRunStartsInEquilibrium) {
-  const Scenario s = load_scenario(source_dir() + "/scenarios/aerosonde_trim.toml");
+  const Scenario s = prepare(load_scenario(source_dir() + "/scenarios/aerosonde_trim.toml"));
   ASSERT_TRUE(s.trim);
   EXPECT_TRUE(s.trim->converged);
   EXPECT_EQ(s.base_controls[Control::Elevator], s.trim->elevator_rad);
@@ -53,7 +55,7 @@ TEST(ScenarioTrim, SteadyWindIsAddedToTheAirRelativeTrim) {
   text = testing::replace_line(text, "severity =", "", true);
   text = testing::replace_line(text, "seed =", "", true);
   const std::string dir = source_dir() + "/scenarios/turbulence";
-  const Scenario s = compile_scenario(parse_toml_string(text, dir + "/calm.toml"), dir + "/calm.toml", dir);
+  const Scenario s = prepare(compile_scenario(parse_toml_string(text, dir + "/calm.toml"), dir + "/calm.toml", dir));
   ASSERT_TRUE(s.trim);
   // Air-relative velocity from the trimmed angles (Euler 3-2-1, by hand), plus 5 m/s from the west.
   const double a = s.trim->alpha_rad, b = s.trim->beta_rad, ph = s.trim->phi_rad, th = s.trim->theta_rad,
@@ -102,9 +104,40 @@ TEST(ScenarioTrim, AFailedTrimNamesTheFileAndSaysWhy) {
   }
 }
 
+// Parse, compile, prepare: the loader only reads the [trim] section (the [initial] state stays as
+// written: at rest, level); prepare() starts from the trim the analysis commands solve for the
+// same request (load_scenario_with_trim + trim_scenario); a Simulation refuses the unsolved one.
+TEST(ScenarioTrim, TheLoaderKeepsTheRequestAndPrepareSolvesIt) {
+  const std::string path = source_dir() + "/scenarios/aerosonde_trim.toml";
+  const Scenario loaded = load_scenario(path);
+  ASSERT_TRUE(loaded.trim_request);
+  EXPECT_FALSE(loaded.trim);
+  EXPECT_EQ(loaded.initial.attitude_N.theta, 0.0);
+  EXPECT_TRUE(loaded.initial.v_EB_N.isZero(0.0));
+  try {
+    Simulation sim(loaded);
+    FAIL() << "an unprepared [trim] was flown";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("prepare(scenario)"), std::string::npos) << e.what();
+  }
+
+  auto [untrimmed, request] = load_scenario_with_trim(path);
+  ASSERT_TRUE(request);
+  const TrimResult direct = trim_scenario(untrimmed, *request);
+  const Scenario s = prepare(loaded);
+  ASSERT_TRUE(s.trim);
+  EXPECT_TRUE(s.trim->state.x == direct.state.x);
+  EXPECT_EQ(s.base_controls.u, direct.controls.u);
+  EXPECT_TRUE(s.initial.v_EB_N == direct.initial.v_EB_N);
+  EXPECT_EQ(s.initial.attitude_N.theta, direct.initial.attitude_N.theta);
+  const Scenario again = prepare(s);  // prepared once: returned as it is
+  EXPECT_EQ(again.trim.get(), s.trim.get());
+  EXPECT_NO_THROW(Simulation{s});
+}
+
 TEST(ScenarioTrim, TheSidecarRecordsTheTrim) {
   testing::TempDir dir("scenario_trim");
-  Scenario s = load_scenario(source_dir() + "/scenarios/navion_trim.toml");
+  Scenario s = prepare(load_scenario(source_dir() + "/scenarios/navion_trim.toml"));
   s.duration = 0.1;
   s.output.file = dir.file("navion.csv");
   const RunSummary r = run_scenario(s);

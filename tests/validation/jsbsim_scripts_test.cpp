@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "fdmkit/io/jsbsim_script_reader.hpp"
+#include "fdmkit/run/jsbsim_script_run.hpp"
 #include "support/csv_table.hpp"
 
 namespace fdmkit {

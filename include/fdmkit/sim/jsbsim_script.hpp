@@ -2,12 +2,12 @@
 // A JSBSim run script (<runscript>, JSBSimScript.xsd) flown by fdmkit: the aircraft and its
 // initialisation file, the run's start, end and step, and the events, whose conditions and
 // settings act on the aircraft's property array between steps as JSBSim's FGScript does: at each
-// step's start, before the flight-control system runs. Read by io/jsbsim_script_reader.hpp.
+// step's start, before the flight-control system runs. Read by io/jsbsim_script_reader.hpp, flown
+// by run/jsbsim_script_run.hpp.
 #include <string>
 #include <vector>
 
 #include "fdmkit/model/dave_program.hpp"
-#include "fdmkit/sim/run.hpp"
 #include "fdmkit/sim/scenario.hpp"
 
 namespace fdmkit {
@@ -66,12 +66,5 @@ struct JsbsimScript {
   std::vector<std::string> notices;     // what was read and not followed
 };
 
-struct JsbsimRunOptions {
-  std::vector<std::string> jsbsim_properties;  // extra CSV columns named by JSBSim properties
-  bool quiet = false;                          // no notify output
-};
-
-// Flies the script: events between steps, the CSV of scenario.output (if any) with its sidecar.
-RunSummary run_jsbsim_script(const JsbsimScript& script, const JsbsimRunOptions& options = {});
 
 }  // namespace fdmkit

@@ -3,7 +3,7 @@
 // and (with the series) what python/fdmkit/compare_plot.py draws.
 #include <nlohmann/json.hpp>
 
-#include "fdmkit/analysis/compare.hpp"
+#include "fdmkit/io/compare.hpp"
 
 namespace fdmkit {
 

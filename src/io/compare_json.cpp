@@ -1,4 +1,4 @@
-#include "fdmkit/analysis/compare_json.hpp"
+#include "fdmkit/io/compare_json.hpp"
 
 namespace fdmkit {
 

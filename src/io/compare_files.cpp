@@ -3,7 +3,7 @@
 // naming file, line and key. Formats: docs/compare.md.
 #include <cmath>
 
-#include "fdmkit/analysis/compare.hpp"
+#include "fdmkit/io/compare.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/nearest_name.hpp"
 #include "fdmkit/io/toml_reader.hpp"

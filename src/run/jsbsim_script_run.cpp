@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "fdmkit/sim/csv_recorder.hpp"
-#include "fdmkit/sim/jsbsim_script.hpp"
+#include "fdmkit/run/jsbsim_script_run.hpp"
 #include "fdmkit/sim/output_channels.hpp"
 
 namespace fdmkit {

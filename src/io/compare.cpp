@@ -1,5 +1,5 @@
 // `fdmkit compare`: pairing, resampling and banding (docs/compare.md).
-#include "fdmkit/analysis/compare.hpp"
+#include "fdmkit/io/compare.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // channel it is and the conversion to that channel's unit; and the unit names of the map file.
 #include <cmath>
 
-#include "fdmkit/analysis/compare.hpp"
+#include "fdmkit/io/compare.hpp"
 #include "fdmkit/math/units.hpp"
 
 namespace fdmkit {
