@@ -9,7 +9,18 @@ Scenario prepare(Scenario s) {
   if (!s.trim_request || s.trim) return s;
   TrimResult r;
   try {
-    r = trim_scenario(s, *s.trim_request);
+    // The trim is solved without the flight-control system (its held commands would replace the
+    // trim's controls); the FCS then starts from the trimmed state and controls.
+    if (s.aircraft && s.aircraft->fcs) {
+      auto bare = std::make_shared<AircraftModel>(*s.aircraft);
+      bare->fcs.reset();
+      assign_state_layout(*bare);
+      Scenario open_loop = s;
+      open_loop.aircraft = bare;
+      r = trim_scenario(open_loop, *s.trim_request);
+    } else {
+      r = trim_scenario(s, *s.trim_request);
+    }
   } catch (const TrimError& e) {
     throw TrimError(e.result(), s.source_file + ": [trim]");
   }

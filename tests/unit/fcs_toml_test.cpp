@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/fcs_toml.hpp"
@@ -76,7 +77,7 @@ TEST(FcsToml, TheFcsFliesTheAircraftThroughTheSimulation) {
   // Wings level from 5 deg of bank: the aileron command is 0.5 deg per deg of error, held over
   // the step, and it is what the aircraft flies (the commanded channel of the evaluation).
   const std::string dir = testing::source_dir();
-  Scenario s = load_scenario(dir + "/scenarios/c172_engine_failure.toml");
+  Scenario s = prepare(load_scenario(dir + "/scenarios/c172_engine_failure.toml"));
   s.aircraft = attach_fcs(s.aircraft, parse(kGood));
   Simulation sim(s);
   const StateLayout& l = s.aircraft->layout;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "fdmkit/analysis/prepare.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/sim/output_channels.hpp"
 #include "fdmkit/sim/simulation.hpp"
@@ -25,7 +26,7 @@ struct Track {
 };
 
 Track fly(const std::string& name) {
-  const Scenario s = load_scenario(testing::source_dir() + "/scenarios/" + name + ".toml");
+  const Scenario s = prepare(load_scenario(testing::source_dir() + "/scenarios/" + name + ".toml"));
   Simulation sim(s);
   const auto ch = resolve_channels(*s.aircraft, {"phi_deg", "psi_deg", "y_east_m", "alt_msl_m", "weight_on_wheels",
                                                  "climb_rate_mps", "x_north_m", "tas_mps"}, name);
