@@ -51,6 +51,19 @@ std::vector<std::string> split_commas(const std::string& s) {
   return out;
 }
 
+// The fields every run's JSON has: where it ended and what it wrote.
+void add_summary(nlohmann::json& j, const RunSummary& r) {
+  j["end_time_s"] = r.end_time_s;
+  j["steps"] = r.steps;
+  j["rows"] = r.rows;
+  j["csv"] = r.csv_path;
+  j["sidecar"] = r.sidecar_path;
+  j["final_lat_deg"] = r.final_position.lat * units::kRadToDeg;
+  j["final_lon_deg"] = r.final_position.lon * units::kRadToDeg;
+  j["final_alt_msl_m"] = r.final_position.alt;
+  j["final_tas_mps"] = r.final_tas_mps;
+}
+
 // fdmkit run SCRIPT.xml: a JSBSim run script, flown with fdmkit's engine.
 void jsbsim_command(const RunArgs& a) {
   JsbsimScriptOptions o;
@@ -75,15 +88,7 @@ void jsbsim_command(const RunArgs& a) {
     j["aircraft"] = script.scenario.aircraft->name;
     j["jsbsim_root"] = script.root;
     j["status"] = r.end_time_s + 0.5 * script.scenario.dt < script.scenario.duration ? "terminated by the script" : "completed";
-    j["end_time_s"] = r.end_time_s;
-    j["steps"] = r.steps;
-    j["rows"] = r.rows;
-    j["csv"] = r.csv_path;
-    j["sidecar"] = r.sidecar_path;
-    j["final_lat_deg"] = r.final_position.lat * units::kRadToDeg;
-    j["final_lon_deg"] = r.final_position.lon * units::kRadToDeg;
-    j["final_alt_msl_m"] = r.final_position.alt;
-    j["final_tas_mps"] = r.final_tas_mps;
+    add_summary(j, r);
     j["notices"] = script.notices;
     j["wall_time_s"] = r.wall_time_s;
     print_json(j);
@@ -159,15 +164,7 @@ void run_command(const RunArgs& a) {
     j["scenario"] = a.scenario;
     j["aircraft"] = s.aircraft->name;
     j["status"] = step_status_text(r.status);
-    j["end_time_s"] = r.end_time_s;
-    j["steps"] = r.steps;
-    j["rows"] = r.rows;
-    j["csv"] = r.csv_path;
-    j["sidecar"] = r.sidecar_path;
-    j["final_lat_deg"] = r.final_position.lat * units::kRadToDeg;
-    j["final_lon_deg"] = r.final_position.lon * units::kRadToDeg;
-    j["final_alt_msl_m"] = r.final_position.alt;
-    j["final_tas_mps"] = r.final_tas_mps;
+    add_summary(j, r);
     j["clamped_table_lookups"] = r.clamped_lookups;
     nlohmann::json sat = nlohmann::json::object();
     for (int c = 0; c < kControlCount; ++c)
