@@ -33,7 +33,8 @@ StaticDerivatives static_derivatives(const AircraftModel& model, double alpha, d
       ev.atmosphere = atm;
       ev.geodetic.alt = alt_m;
       ev.height_agl = alt_m;
-      jsbsim_wrench(model, Environment{}, x, 0.0, 0.0, ws, ev);
+      const Environment env;  // the default Earth: only the aerodynamics are read
+      jsbsim_wrench(model, env, x, 0.0, 0.0, ws, ev);
     } else {
       aero_wrench(model, air, alt_m, atm.density, 0.0, settled_surfaces(model, u), ws, ev);
     }

@@ -98,7 +98,9 @@ bool JsbsimTape::reads(JsbSource s) const {
 }
 
 void JsbsimTape::check_reads() const {
-  for (const auto& [slot, where] : first_read_) {
+  for (const auto& read : first_read_) {
+    const int slot = read.first;  // a plain variable: clang 14 cannot capture a structured binding
+    const auto& where = read.second;
     if (written_.count(slot)) continue;
     if (std::any_of(sources_.begin(), sources_.end(), [&](const JsbSourceBinding& b) { return b.slot == slot; })) continue;
     throw ModelError(where.first, where.second, names_[static_cast<std::size_t>(slot)],
