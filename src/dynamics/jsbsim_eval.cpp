@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fdmkit/dynamics/fcs_run.hpp"
 #include "fdmkit/env/atmosphere.hpp"
 #include "fdmkit/model/jsbsim_model.hpp"
 
@@ -266,15 +267,27 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
 }
 
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
-                   Workspace& ws, State& x) {
+                   Workspace& ws, State& x, bool redo_frame) {
   const JsbsimModel& jm = *model.jsbsim;
   Evaluation& ev = ws.scratch;
   evaluate(model, env, x, u, t, ws, ev);
   double* v = jsbsim_properties(model, x);
   write_sources(jm, Instant{model, env.earth, x, ev, t, 0.0}, v);
   // The aerodynamics once more, so that their functions' values are held for the flight-control
-  // system and the script (JSBSim's order within a frame), then the flight-control functions.
-  jm.program->evaluate_range(v, 0, jm.fcs_end, &ws.clamped_lookups);
+  // system and the script (JSBSim's order within a frame), then one frame of the flight-control
+  // system on the same array (its fcs_functions are tape ranges it runs in component order).
+  jm.program->evaluate_range(v, 0, jm.aero_end, &ws.clamped_lookups);
+  if (jm.fcs) {
+    const FcsSystem& fcs = *jm.fcs;
+    const auto step = static_cast<std::uint64_t>(std::llround(std::max(t, 0.0) / fcs.prepared_dt));
+    double* states = fcs.state_count > 0 ? x.d.data() + model.layout.jsbsim_fcs_states : nullptr;
+    if (states) {
+      double* before = states + fcs.state_count;
+      if (redo_frame) std::copy(before, before + fcs.state_count, states);
+      else std::copy(states, states + fcs.state_count, before);
+    }
+    fcs_run(fcs, v, states, fcs.prepared_dt, step);
+  }
 }
 
 }  // namespace fdmkit

@@ -15,6 +15,8 @@ void initialize_substates(const AircraftModel& model, State& x) {
   if (model.jsbsim) {
     const auto& d = model.jsbsim->defaults;
     std::copy(d.begin(), d.end(), x.d.begin() + model.layout.jsbsim_properties);
+    if (const auto& fcs = model.jsbsim->fcs; fcs && fcs->state_count > 0)
+      std::copy(fcs->state_defaults.begin(), fcs->state_defaults.end(), x.d.begin() + model.layout.jsbsim_fcs_states);
   }
 }
 

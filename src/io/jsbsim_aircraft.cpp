@@ -9,6 +9,7 @@
 
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/io/error.hpp"
+#include "jsbsim_fcs.hpp"
 #include "jsbsim_xml.hpp"
 
 namespace fdmkit {
@@ -226,6 +227,7 @@ struct Reader {
   struct Pending { const JsbFile* f; pugi::xml_node fn; int dst; };
   std::vector<Pending> pending_functions;
 
+  // <system>, <autopilot>, <flight_control>: their <channel>s, translated by JsbFcsBuilder.
   void fcs_block(const JsbFile& f, const pugi::xml_node& block) {
     for (pugi::xml_node c : block.children()) {
       if (c.type() != pugi::node_element) continue;
@@ -233,62 +235,27 @@ struct Reader {
       if (n == "property") { property_declaration(f, c); continue; }
       if (n == "documentation" || n == "description") continue;
       if (n != "channel") { unsupported(f, c, "expected <channel> or <property>"); continue; }
-      for (pugi::xml_node comp : c.children()) {
-        if (comp.type() != pugi::node_element) continue;
-        const std::string k = comp.name();
-        if (k == "fcs_function") { fcs_functions.push_back({&f, comp}); continue; }
-        if (k == "documentation" || k == "description") continue;
-        unsupported(f, comp, "flight-control component <" + k + "> is not supported yet (fcs_function is)");
-      }
+      fcs_channels.push_back({&f, c});
     }
   }
-  struct FcsFunction { const JsbFile* f; pugi::xml_node node; };
-  std::vector<FcsFunction> fcs_functions;
+  std::vector<JsbFcsChannel> fcs_channels;
+  JsbFcsBuilder fcs_builder{tape, [this](const JsbFile& f, const pugi::xml_node& n, const std::string& what) { unsupported(f, n, what); }};
 
-  void declare_fcs_outputs() {
-    for (const FcsFunction& ff : fcs_functions) {
-      const std::string name = ff.node.attribute("name").value();
-      if (name.empty()) jsb_fail(*ff.f, ff.node, "a component needs a name");
-      tape.write(name.find('/') == std::string::npos ? "fcs/" + name : name);
-      for (pugi::xml_node o : ff.node.children("output")) tape.write(jsb_text(o));
-    }
-  }
-
-  void compile_fcs() {
-    for (const FcsFunction& ff : fcs_functions) {
-      const JsbFile& f = *ff.f;
-      const std::string name = ff.node.attribute("name").value();
-      const int dst = tape.write(name.find('/') == std::string::npos ? "fcs/" + name : name);
-      const pugi::xml_node fn = ff.node.child("function");
-      if (!fn) jsb_fail(f, ff.node, "an fcs_function needs a <function>");
-      tape.function(f, fn, dst);
-      if (pugi::xml_node clip = ff.node.child("clipto")) {
-        if (std::string(clip.attribute("type").value()) == "cyclic") unsupported(f, clip, "cyclic clipping is not supported yet");
-        auto bound = [&](const char* which) {
-          const pugi::xml_node b = clip.child(which);
-          if (!b) jsb_fail(f, clip, std::string("missing <") + which + ">");
-          const std::string t = jsb_text(b);
-          char* end = nullptr;
-          const double v = std::strtod(t.c_str(), &end);
-          if (!t.empty() && *end == '\0') return tape.constant(v);
-          return tape.read(t.front() == '-' ? t.substr(1) : t, f, b);  // JSBSim: a property may be negated
-        };
-        const int lo = bound("min"), hi = bound("max");
-        tape.emit(DaveProgram::Op::Clamp, dst, lo, hi);
-      }
-      for (pugi::xml_node o : ff.node.children("output")) tape.emit(DaveProgram::Op::Copy, tape.write(jsb_text(o)), dst);
-      for (pugi::xml_node c : ff.node.children()) {
-        const std::string k = c.name();
-        if (c.type() == pugi::node_element && k != "function" && k != "clipto" && k != "output" && k != "description")
-          unsupported(f, c, "unknown fcs_function element (function, clipto, output are supported)");
-      }
-    }
+  // A <system> or <autopilot> in its own file: the file's block, then the referencing element's
+  // <property> values (they override the file's).
+  void fcs_file(const JsbFile& f, const pugi::xml_node& c) {
+    const std::string sp = system_path(f, c, c.attribute("file").value());
+    docs.push_back(load_jsbsim_xml(sp));
+    const JsbDocument& sd = *docs.back();
+    fcs_block(sd.file, sd.doc.document_element());
+    for (pugi::xml_node p : c.children("property")) property_declaration(f, p);
   }
 
   // <aerodynamics>: its functions, then LIFT (so that aero/cl-squared is this instant's), then the
   // other axes in file order.
   struct Axis { std::string name; const JsbFile* f; pugi::xml_node node; };
   std::vector<Axis> axes;
+  struct FcsFunction { const JsbFile* f; pugi::xml_node node; };
   std::vector<FcsFunction> aero_functions;
   const JsbFile* aero_file = nullptr;
   pugi::xml_node aero_node;
@@ -383,6 +350,7 @@ struct Reader {
 
   std::string system_path(const JsbFile& f, const pugi::xml_node& n, const std::string& file) {
     for (const fs::path& p : {fs::path(aircraft_dir) / "Systems" / (file + ".xml"), fs::path(out.root) / "systems" / (file + ".xml"),
+                              fs::path(aircraft_dir) / (file + ".xml"),
                               fs::path(aircraft_dir) / "Systems" / file, fs::path(out.root) / "systems" / file})
       if (fs::is_regular_file(p)) return p.string();
     jsb_fail(f, n, "system file '" + file + "' not found in " + (fs::path(aircraft_dir) / "Systems").string() + " or " +
@@ -414,18 +382,9 @@ struct Reader {
       else if (n == "propulsion") {
         for (pugi::xml_node e : c.children())
           if (e.type() == pugi::node_element) unsupported(f, e, "propulsion (engines, thrusters, tanks) is not supported yet");
-      } else if (n == "system") {
-        if (c.attribute("file")) {
-          const std::string sp = system_path(f, c, c.attribute("file").value());
-          docs.push_back(load_jsbsim_xml(sp));
-          const JsbDocument& sd = *docs.back();
-          fcs_block(sd.file, sd.doc.document_element());
-        } else {
-          fcs_block(f, c);
-        }
-      } else if (n == "autopilot" || n == "flight_control") {
-        if (c.attribute("file")) unsupported(f, c, "a flight_control or autopilot in its own file is not supported yet");
-        fcs_block(f, c);
+      } else if (n == "system" || n == "autopilot" || n == "flight_control") {
+        if (c.attribute("file")) fcs_file(f, c);
+        else fcs_block(f, c);
       } else if (n == "aerodynamics") aerodynamics(f, c);
       else if (n == "output") notice(f, c, "JSBSim output directives are not followed: fdmkit writes its own CSV (fdmkit run --out)");
       else unsupported(f, c, "unknown fdm_config element; supported: fileheader, metrics, mass_balance, ground_reactions, "
@@ -433,17 +392,19 @@ struct Reader {
     }
     if (!have_metrics) jsb_fail(f, root, "missing <metrics>");
     if (!have_mass) jsb_fail(f, root, "missing <mass_balance>");
-    declare_fcs_outputs();
+    fcs_builder.declare(fcs_channels);
     compile_aero();
     for (const Pending& p : pending_functions) tape.function(*p.f, p.fn, p.dst);
     // External force magnitudes belong to the aerodynamics range (evaluated per derivative).
     jm.aero_end = tape.here();
-    compile_fcs();
+    fcs_builder.build(fcs_channels, opts.dt_s);
     jm.fcs_end = tape.here();
     tape.check_reads();
     jm.reads_alpha_dot = tape.reads(JsbSource::AlphaDotRadSec);
     jm.sources = tape.sources();
     jm.program = tape.finish(jm.names, jm.defaults);
+    if (!fcs_builder.empty())
+      jm.fcs = std::make_shared<const FcsSystem>(fcs_builder.finish(jm.program.get(), jm.defaults, jm.names, opts.dt_s));
     auto slot = [&](const char* p) { return tape.find(p); };
     jm.outputs.elevator_pos_rad = slot("fcs/elevator-pos-rad");
     jm.outputs.left_aileron_pos_rad = slot("fcs/left-aileron-pos-rad");

@@ -196,6 +196,7 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
   JsbsimLoadOptions lo;
   lo.root = s.root;
   lo.allow_unsupported = options.allow_unsupported;
+  lo.dt_s = dt;  // the flight-control system is prepared for the script's frame
   struct RawSet { std::string name; JsbSet set; pugi::xml_node node; };
   struct RawEvent { JsbEvent ev; RawCondition cond; std::vector<RawSet> sets; std::vector<std::pair<std::string, std::string>> notify; };
   std::vector<RawEvent> raw;

@@ -43,6 +43,7 @@ class JsbsimTape {
   int declare(const std::string& name, double value);
   int find(const std::string& name) const;  // -1 if unknown
   bool is_written(int slot) const { return written_.count(slot) != 0; }
+  bool is_constant(int slot) const { return is_constant_[static_cast<std::size_t>(slot)] != 0; }
   void set_default(int slot, double v) { prog_.defaults_[static_cast<std::size_t>(slot)] = v; }
   double default_of(int slot) const { return prog_.defaults_[static_cast<std::size_t>(slot)]; }
   // Every property read but neither written, declared nor a source: file:line of its first read.

@@ -93,6 +93,15 @@ void assign_state_layout(AircraftModel& model) {
       const std::string& n = jm.names[static_cast<std::size_t>(k)];
       return n.empty() ? "jsbsim_slot_" + std::to_string(k) : "jsbsim:" + n;
     });
+    if (jm.fcs && jm.fcs->state_count > 0) {
+      l.jsbsim_fcs_state_count = jm.fcs->state_count;
+      // Twice: the states, then a copy of them from before the frame (a script's event that changes
+      // a property re-runs the frame from it, jsbsim_sample's redo_frame).
+      const int n = l.jsbsim_fcs_state_count;
+      l.jsbsim_fcs_states = append(l.discrete, l.discrete_names, 2 * n, [n](int k) {
+        return (k < n ? "jsbsim_fcs_state_" : "jsbsim_fcs_state_before_") + std::to_string(k % n);
+      });
+    }
   }
   if (model.fcs) {
     const FcsSystem& f = model.fcs->system;

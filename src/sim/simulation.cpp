@@ -69,6 +69,11 @@ Simulation::Simulation(const Scenario& s)
   }
   // A run starts with full initial fuel, the actuators at their first commands and the engines
   // spooled to the first throttle (a scenario that begins in flight begins in equilibrium).
+  // A JSBSim flight-control system was prepared (coefficients, delays) for one frame time.
+  if (model_->jsbsim && model_->jsbsim->fcs && std::abs(model_->jsbsim->fcs->prepared_dt - dt_) > 1e-12 * dt_)
+    throw ModelError(model_->source_file, 0, "dt",
+                     "the JSBSim flight-control system was loaded for dt " + std::to_string(model_->jsbsim->fcs->prepared_dt) +
+                         " s but the simulation steps at " + std::to_string(dt_) + " s (JsbsimLoadOptions::dt_s)");
   initialize_substates(*model_, initial_);
   if (model_->fcs) {  // the FCS's initial signals; its commands the pilot's until its first frame
     fcs_ = std::make_shared<const FcsSampler>(*model_, dt_);
@@ -335,7 +340,7 @@ StepStatus Simulation::run(double until_s) {
 }
 
 void Simulation::refresh_discrete() {
-  if (model_->jsbsim) jsbsim_sample(*model_, env_, controls(), time(), scratch_, state_);
+  if (model_->jsbsim) jsbsim_sample(*model_, env_, controls(), time(), scratch_, state_, /*redo_frame=*/true);
 }
 
 void Simulation::sample_fcs(State& x, double t, std::int64_t step) {

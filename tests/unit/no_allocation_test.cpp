@@ -576,3 +576,35 @@ TEST(NoAllocation, FcsRunWithEveryKindOfComponent) {
   EXPECT_EQ(c.allocations(), 0);
   EXPECT_EQ(c.deallocations(), 0);
 }
+
+// A JSBSim aircraft's frame (its sources, aerodynamics and flight-control system: c172x with its
+// autopilot, every channel) allocates nothing.
+#include "fdmkit/dynamics/jsbsim_eval.hpp"
+#include "fdmkit/dynamics/substates.hpp"
+#include "fdmkit/io/jsbsim_aircraft.hpp"
+
+TEST(NoAllocation, JsbsimFrameWithTheC172xFlightControlSystem) {
+  fdmkit::JsbsimLoadOptions o;
+  o.allow_unsupported = true;  // propulsion
+  const auto m = fdmkit::load_jsbsim_aircraft(std::string(FDMKIT_REFERENCE_DIR) + "/jsbsim/root/aircraft/c172x/c172x.xml", o).model;
+  ASSERT_TRUE(m->jsbsim->fcs);
+  fdmkit::State x(m->layout);
+  fdmkit::initialize_substates(*m, x);
+  x.r_I() = fdmkit::Vec3(6378137.0 + 1000.0, 0.0, 0.0);
+  x.set_q_IB(Eigen::Quaterniond::Identity());
+  x.v_IB_I() = fdmkit::Vec3(0.0, 50.0, 0.0);
+  fdmkit::Environment env;
+  fdmkit::Workspace ws(*m);
+  ws.scratch.size_for(*m);
+  const double dt = m->jsbsim->fcs->prepared_dt;
+  fdmkit::jsbsim_sample(*m, env, fdmkit::Controls{}, 0.0, ws, x);
+  long allocs = 0, frees = 0;
+  {
+    fdmkit::CountingScope c;
+    for (int i = 1; i < 50; ++i) fdmkit::jsbsim_sample(*m, env, fdmkit::Controls{}, i * dt, ws, x);
+    allocs = c.allocations();
+    frees = c.deallocations();
+  }
+  EXPECT_EQ(allocs, 0);
+  EXPECT_EQ(frees, 0);
+}

@@ -14,10 +14,12 @@ namespace fdmkit {
 void jsbsim_wrench(const AircraftModel& model, const Environment& env, const State& x, double t,
                    double alpha_dot, Workspace& ws, Evaluation& ev);
 
-// Between steps: the built-in properties of the state x at time t, then the aerodynamics and the
-// flight-control functions, written into the held property array of x (its discrete state).
+// Between steps: the built-in properties of the state x at time t, then the aerodynamics and one
+// frame of the flight-control system, written into the held property array of x (its discrete
+// state). redo_frame: the frame at t again (a script changed a property after it ran), from the
+// component memory it started with, so that a frame's filters and integrators advance once.
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
-                   Workspace& ws, State& x);
+                   Workspace& ws, State& x, bool redo_frame = false);
 
 // A JSBSim built-in property of an evaluated instant (ev from evaluate() of x at t), in its unit.
 double jsbsim_builtin_value(JsbSource source, int index, const AircraftModel& model, const EarthModel& earth,

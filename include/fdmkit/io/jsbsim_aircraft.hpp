@@ -14,6 +14,9 @@ namespace fdmkit {
 struct JsbsimLoadOptions {
   std::string root;               // JSBSim root (holds aircraft/, engine/, systems/); "" = from the path
   bool allow_unsupported = false; // unsupported elements become notices instead of errors
+  // The frame time the flight-control system is prepared for (filter coefficients, delays given in
+  // seconds): a script's dt; JSBSim's default rate otherwise. A Simulation must step at it.
+  double dt_s = 1.0 / 120.0;
   // A script's own properties: declared with a value, and read (each with where it is read, so a
   // property nothing writes is an error naming the script's line).
   std::vector<std::pair<std::string, double>> declare;

@@ -14,6 +14,7 @@
 
 #include "fdmkit/math/rotation.hpp"
 #include "fdmkit/model/dave_program.hpp"
+#include "fdmkit/model/fcs.hpp"
 
 namespace fdmkit {
 
@@ -74,9 +75,15 @@ struct JsbsimModel {
   JsbMomentAxes moment_axes = JsbMomentAxes::Body;
   std::array<int, 3> force_slots{-1, -1, -1};   // the axis sums (DRAG SIDE LIFT, or X Y Z)
   std::array<int, 3> moment_slots{-1, -1, -1};  // ROLL PITCH YAW
-  // Instructions [aero_end, fcs_end): <flight_control>, <autopilot> and <system> fcs_functions,
-  // run once per step between steps, as JSBSim runs its flight-control system once per frame.
+  // Instructions [aero_end, fcs_end): the tape ranges of the fcs_function and scheduled_gain
+  // components of `fcs`, which run them in JSBSim's component order.
   int fcs_end = 0;
+  // <flight_control>, <autopilot> and <system> channels, run once per step between steps as JSBSim
+  // runs its flight-control system once per frame. Its signal array IS the property array (the
+  // same slots and defaults), its functions the tape above; prepared for `fcs->prepared_dt` (the
+  // script's dt, JsbsimLoadOptions::dt_s). Its memory: StateLayout::jsbsim_fcs_states. nullptr
+  // without components.
+  std::shared_ptr<const FcsSystem> fcs;
   std::vector<JsbExternalForce> external_forces;
 
   // Slots fdmkit writes back for logging and reads (JSBSim's fcs/... positions), -1 if absent.

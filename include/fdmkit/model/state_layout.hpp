@@ -50,6 +50,9 @@ struct StateLayout {
   int daveml_law = -1;                    // offset in d of a per_step law's outputs, or -1
   int daveml_commands = -1;               // offset in d of held scheduled commands, or -1
   int jsbsim_properties = -1;             // offset in d of a JSBSim aircraft's property array, or -1
+  int jsbsim_fcs_states = -1;             // offset in d of its flight-control components' memory, or -1
+                                          // (then as many more: that memory before the frame)
+  int jsbsim_fcs_state_count = 0;
   int fcs_signals = -1;                   // offset in d of the FCS signal array, or -1
   int fcs_signal_count = 0;
   int fcs_states = -1;                    // offset in d of the FCS component states, or -1

@@ -52,7 +52,8 @@ class Simulation {
   // properties here). The continuous state is not touched, so multistep history stays valid.
   std::vector<double>& discrete_values() { return state_.d; }
   // Runs the between-step updates of the held values again after discrete_values() changed them
-  // (a JSBSim aircraft's flight-control functions), so the next step flies with them.
+  // (a JSBSim aircraft's frame: its flight-control system redone from the memory it started the
+  // frame with), so the next step flies with them.
   void refresh_discrete();
   Controls controls() const { return inputs_.at(time(), base_controls_); }
   Controls controls_at(double t) const { return inputs_.at(t, base_controls_); }
