@@ -111,6 +111,19 @@ double source_value(const JsbSourceBinding& b, const Instant& in) {
     case S::HSlFt: return ev.geodetic.alt / kFt;
     case S::HSlMeters: return ev.geodetic.alt;
     case S::HAglFt: return ev.height_agl / kFt;
+    case S::NPilotYNorm:
+    case S::NPilotZNorm: {
+      const double m = ev.mass.mass > 0.0 ? ev.mass.mass : in.model.mass.mass;
+      const Vec3 f = ev.f_aero_B + ev.f_thrust_B + ev.gear.f_B;
+      return (b.source == S::NPilotYNorm ? f.y() : f.z()) / (m * 9.80665);
+    }
+    case S::VeKts: return air.tas * std::sqrt(ev.atmosphere.density / 1.225)  /* US 1976 sea-level density */ / kKt;
+    case S::WheelSpeedFps: return v_EB_B().x() / kFt;
+    case S::HOverBCg: return ev.height_agl / in.model.reference.span;
+    case S::HOverBMac: {  // the reference point's height: the CG's less its offset's down component
+      const Vec3 r_B = in.model.reference.aero_reference_point_B - (ev.mass.mass > 0.0 ? ev.mass.cg_B : in.model.mass.cg_B);
+      return (ev.height_agl - (R_NB * r_B).z()) / in.model.reference.span;
+    }
     case S::LatGeodDeg: return ev.geodetic.lat / kDeg;
     case S::LatGeodRad: return ev.geodetic.lat;
     case S::LatGcDeg: return lat_gc() / kDeg;

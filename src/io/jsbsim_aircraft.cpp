@@ -35,6 +35,19 @@ void declare_fcs_builtins(JsbsimTape& tape) {
     tape.declare(p, 0.0);
   tape.declare("gear/gear-cmd-norm", 1.0);
   tape.declare("gear/gear-pos-norm", 1.0);
+  tape.declare("simulation/terminate", 0.0);  // FGFDMExec's; fdmkit's scripts read it as their own
+}
+
+// FGFCS's per-engine commands and positions, for each <engine> of <propulsion> (declared even
+// while propulsion itself is unsupported, so the channels that set them translate).
+void declare_engine_commands(JsbsimTape& tape, int engines) {
+  for (int i = 0; i < engines; ++i) {
+    const std::string k = i == 0 ? "" : "[" + std::to_string(i) + "]";
+    for (const char* p : {"throttle", "mixture", "advance", "feather", "propeller-pitch"}) {
+      tape.declare(std::string("fcs/") + p + "-cmd-norm" + k, 0.0);
+      tape.declare(std::string("fcs/") + p + "-pos-norm" + k, 0.0);
+    }
+  }
 }
 
 struct Reader {
@@ -168,7 +181,11 @@ struct Reader {
       const pugi::xml_node loc = c.child("location");
       if (!loc) jsb_fail(f, c, "missing <location>");
       gc.position_B = jsb_location_B(f, loc);
-      gc.spring = jsb_child_number(f, c, "spring_coeff", JsbDim::Spring, "LBS/FT", 0.0, true);
+      // A <strut_force> function instead of a spring: kept (so later contacts keep their unit index)
+      // but without force.
+      const bool strut_force = c.child("strut_force") && !c.child("spring_coeff");
+      if (strut_force) unsupported(f, c.child("strut_force"), "a strut_force function is not supported yet: this contact exerts no force");
+      gc.spring = strut_force ? 0.0 : jsb_child_number(f, c, "spring_coeff", JsbDim::Spring, "LBS/FT", 0.0, true);
       gc.damping = jsb_child_number(f, c, "damping_coeff", JsbDim::Damping, "LBS/FT/SEC", 0.0);
       gc.rebound_damping = jsb_child_number(f, c, "damping_coeff_rebound", JsbDim::Damping, "LBS/FT/SEC", gc.damping);
       const double mu_s = jsb_child_number(f, c, "static_friction", JsbDim::None, nullptr, 0.0);
@@ -269,8 +286,11 @@ struct Reader {
       if (n == "axis") axes.push_back({c.attribute("name").value(), &f, c});
       else if (n == "function") aero_functions.push_back({&f, c});
       else if (n == "property") property_declaration(f, c);
-      else if (n == "alphalimits" || n == "hysteresis_limits")
-        notice(f, c, "read but not used: fdmkit has no impending-stall or stall-hysteresis properties for JSBSim aircraft yet");
+      else if (n == "alphalimits" || n == "hysteresis_limits") {
+        notice(f, c, "read but not used: fdmkit has no impending-stall or stall-hysteresis properties for JSBSim aircraft yet"
+                     " (aero/stall-hyst-norm stays 0)");
+        if (n == "hysteresis_limits") tape.declare("aero/stall-hyst-norm", 0.0);
+      }
       else if (n == "documentation" || n == "description") continue;
       else unsupported(f, c, "unknown aerodynamics element; supported: axis, function, property");
     }
@@ -285,6 +305,12 @@ struct Reader {
   }
 
   void compile_aero() {
+    // FGFCS's fcs/mag-<surface>-pos-rad = |fcs/<surface>-pos-rad|, ahead of the functions reading them.
+    for (const char* sfc : {"elevator", "left-aileron", "right-aileron", "rudder", "speedbrake", "spoiler", "flap"}) {
+      const std::string mag = std::string("fcs/mag-") + sfc + "-pos-rad";
+      if (tape.find(mag) < 0 || !tape.is_written(tape.find(mag)))
+        tape.emit(DaveProgram::Op::Abs, tape.write(mag), tape.find(std::string("fcs/") + sfc + "-pos-rad"));
+    }
     for (const FcsFunction& ff : aero_functions) tape.function(*ff.f, ff.node, tape.write(ff.node.attribute("name").value()));
     const char* force_wind[] = {"DRAG", "SIDE", "LIFT"};
     const char* force_body[] = {"X", "Y", "Z"};
@@ -380,6 +406,9 @@ struct Reader {
       else if (n == "ground_reactions") ground_reactions(f, c);
       else if (n == "external_reactions") external_reactions(f, c);
       else if (n == "propulsion") {
+        int engines = 0;
+        for (pugi::xml_node e : c.children("engine")) (void)e, ++engines;
+        declare_engine_commands(tape, engines);
         for (pugi::xml_node e : c.children())
           if (e.type() == pugi::node_element) unsupported(f, e, "propulsion (engines, thrusters, tanks) is not supported yet");
       } else if (n == "system" || n == "autopilot" || n == "flight_control") {

@@ -45,7 +45,12 @@ const std::unordered_map<std::string, JsbSource>& table() {
       {"forces/fbx-aero-lbs", S::FbxAeroLbs}, {"forces/fby-aero-lbs", S::FbyAeroLbs}, {"forces/fbz-aero-lbs", S::FbzAeroLbs},
       {"moments/l-aero-lbsft", S::LAeroLbsft}, {"moments/m-aero-lbsft", S::MAeroLbsft}, {"moments/n-aero-lbsft", S::NAeroLbsft},
       {"forces/fbx-prop-lbs", S::FbxPropLbs}, {"forces/fbx-gear-lbs", S::FbxGearLbs}, {"forces/fbz-gear-lbs", S::FbzGearLbs},
-      {"inertia/cg-x-in", S::CgXIn},
+      {"inertia/cg-x-in", S::CgXIn}, {"aero/h_b-cg-ft", S::HOverBCg}, {"aero/h_b-mac-ft", S::HOverBMac},
+      {"accelerations/n-pilot-y-norm", S::NPilotYNorm}, {"accelerations/n-pilot-z-norm", S::NPilotZNorm},
+      {"velocities/ve-kts", S::VeKts},
+      // JSBSim's visual reference point, taken at the CG
+      {"position/vrp-gc-latitude_deg", S::LatGcDeg}, {"position/vrp-longitude_deg", S::LongGcDeg},
+      {"position/vrp-radius-ft", S::RadiusFt},
   };
   return t;
 }
@@ -82,6 +87,7 @@ bool jsbsim_builtin(const std::string& name, JsbSource& source, int& index) {
     const std::string leaf = name.substr(at);
     if (leaf == "/WOW") { source = JsbSource::ContactWow; return true; }
     if (leaf == "/compression-ft") { source = JsbSource::ContactCompressionFt; return true; }
+    if (leaf == "/wheel-speed-fps") { source = JsbSource::WheelSpeedFps; return true; }
   }
   return false;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "fdmkit/dynamics/jsbsim_eval.hpp"
 #include "fdmkit/dynamics/substates.hpp"
@@ -182,21 +183,23 @@ TEST(JsbsimFcs, PidAndExecrateChannel) {
   const double dt = 0.01;
   Frames fr(p, dt);
   EXPECT_EQ(fr.model->jsbsim->fcs->channels.at(0).exec_rate, 2);
-  double integral = 0.0;
+  // Between runs the output holds (0 before the first); after n runs it is 2 e + n 4 (2 dt) e
+  // (rect: each run adds ki * (2 dt) * e). The runs alternate with the frames.
   int runs = 0;
+  std::vector<int> ran;
+  double last = 0.0;
   for (int k = 0; k < 10; ++k) {
     fr.frame();
     const double seen = fr.at("ap/pid");
-    // Whichever frames the channel runs on, after k + 1 frames it has run floor or ceil of
-    // (k + 1) / 2 times; the output is 2 e + sum of 4 (2 dt) e.
-    const int n = static_cast<int>(std::lround((seen - 2.0) / (4.0 * 2 * dt)));
-    EXPECT_TRUE(n == (k + 1) / 2 || n == (k + 2) / 2) << k << " " << seen;
-    EXPECT_NEAR(seen, 2.0 + n * 4.0 * 2 * dt, 1e-12);
-    runs = n;
-    integral = n * 4.0 * 2 * dt;
+    if (seen != last) {
+      ++runs;
+      ran.push_back(k);
+    }
+    last = seen;
+    if (runs > 0) EXPECT_NEAR(seen, 2.0 + runs * 4.0 * 2 * dt, 1e-12) << k;
   }
-  EXPECT_EQ(runs, 5);
-  EXPECT_NEAR(integral, 0.4, 1e-12);
+  ASSERT_EQ(runs, 5);
+  for (std::size_t i = 1; i < ran.size(); ++i) EXPECT_EQ(ran[i] - ran[i - 1], 2);
 }
 
 TEST(JsbsimFcs, ReferenceAircraftTranslateEveryComponent) {

@@ -37,6 +37,13 @@ enum class JsbSource : std::uint8_t {
   // forces/ and moments/ (body axes, about the CG; of the instant's evaluation, for outputs and the
   // flight-control system), inertia/cg-x-in (structural frame)
   FbxAeroLbs, FbyAeroLbs, FbzAeroLbs, LAeroLbsft, MAeroLbsft, NAeroLbsft, FbxPropLbs, FbxGearLbs, FbzGearLbs, CgXIn,
+  // aero/h_b-cg-ft, aero/h_b-mac-ft: the CG's and the aerodynamic reference point's height above
+  // ground over the wing span (ground effect)
+  HOverBCg, HOverBMac,
+  // accelerations/n-pilot-{y,z}-norm: the specific force at the CG (fdmkit: not at the pilot's eye
+  // point) over standard gravity; velocities/ve-kts; gear/unit[i]/wheel-speed-fps (the body x
+  // ground speed: no wheel offset or steering)
+  NPilotYNorm, NPilotZNorm, VeKts, WheelSpeedFps,
   // contact/unit[i]/ and gear/unit[i]/ (index in JsbSourceBinding::index)
   ContactWow, ContactCompressionFt,
 };
