@@ -21,6 +21,7 @@ seeds_for() {
     fuzz_control_datagram) ls "$src"/fuzz/seeds/control_datagram/* ;;
     fuzz_wind_csv) ls "$src"/fuzz/seeds/wind_csv/* ;;
     fuzz_compare_csv) ls "$src"/fuzz/seeds/compare_csv/* ;;
+    fuzz_jsbsim_aircraft) ls "$ref"/jsbsim/root/aircraft/*/*.xml "$ref"/jsbsim/root/engine/*.xml ;;
   esac 2>/dev/null
 }
 

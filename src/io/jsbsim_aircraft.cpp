@@ -383,6 +383,33 @@ struct Reader {
                        (fs::path(out.root) / "systems").string());
   }
 
+  // The script's <set> functions, after everything the step runs.
+  void script_functions() {
+    for (const JsbsimLoadOptions::Function& sf : opts.functions) {
+      if (docs.empty() || docs.back()->file.path != sf.file) docs.push_back(load_jsbsim_xml(sf.file));
+      JsbDocument& d = *docs.back();
+      struct Find : pugi::xml_tree_walker {
+        std::ptrdiff_t offset;
+        pugi::xml_node found;
+        bool for_each(pugi::xml_node& n) override {
+          if (n.offset_debug() != offset) return true;
+          found = n;
+          return false;
+        }
+      } find;
+      find.offset = sf.offset;
+      d.doc.traverse(find);
+      const pugi::xml_node fn = find.found;
+      if (!fn || std::strcmp(fn.name(), "function") != 0) throw ModelError(sf.file, 0, "function", "no <function> element at byte " + std::to_string(sf.offset));
+      JsbsimModel::ScriptFunction f;
+      f.slot = tape.temp();
+      f.begin = tape.here();
+      tape.function(d.file, fn, f.slot);
+      f.end = tape.here();
+      jm.script_functions.push_back(f);
+    }
+  }
+
   void read(const std::string& path) {
     docs.push_back(load_jsbsim_xml(path));
     const JsbDocument& d = *docs.back();
@@ -428,6 +455,7 @@ struct Reader {
     jm.aero_end = tape.here();
     fcs_builder.build(fcs_channels, opts.dt_s);
     jm.fcs_end = tape.here();
+    script_functions();
     tape.check_reads();
     jm.reads_alpha_dot = tape.reads(JsbSource::AlphaDotRadSec);
     jm.sources = tape.sources();

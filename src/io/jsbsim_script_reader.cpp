@@ -10,6 +10,7 @@
 
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/jsbsim_aircraft.hpp"
+#include "fdmkit/io/jsbsim_initialize.hpp"
 #include "jsbsim_xml.hpp"
 
 namespace fdmkit {
@@ -90,79 +91,7 @@ JsbCondition resolve(const RawCondition& rc, const JsbsimModel& jm) {
   return c;
 }
 
-// Geodetic latitude of the point with geocentric latitude `gc` at height h above the ellipsoid.
-double geodetic_from_geocentric(double gc, double h, const Ellipsoid& e) {
-  double lat = gc;
-  for (int i = 0; i < 20; ++i) {
-    const double s = std::sin(lat);
-    const double N = e.a / std::sqrt(1.0 - e.e2() * s * s);
-    lat = std::atan(std::tan(gc) * (N + h) / (N * (1.0 - e.e2()) + h));
-  }
-  return lat;
-}
-
 }  // namespace
-
-InitialCondition load_jsbsim_initialize(const std::string& path, const EarthModel& earth, double terrain_alt_m) {
-  const auto doc = load_jsbsim_xml(path);
-  const JsbFile& f = doc->file;
-  const pugi::xml_node root = doc->doc.document_element();
-  if (std::strcmp(root.name(), "initialize") != 0) jsb_fail(f, root, "expected <initialize>");
-  if (std::string(root.attribute("version").value()) == "2.0")
-    jsb_fail(f, root, "initialisation files of version 2.0 are not supported yet (version 1 files are)");
-  static const char* known[] = {"latitude", "longitude", "altitude", "altitudeAGL", "altitudeMSL", "elevation", "phi", "theta", "psi",
-                                "ubody", "vbody", "wbody", "vnorth", "veast", "vdown", "vt", "vc", "mach", "alpha", "beta", "gamma"};
-  for (pugi::xml_node c : root.children()) {
-    if (c.type() != pugi::node_element) continue;
-    const std::string n = c.name();
-    if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; }))
-      jsb_fail(f, c, "initial condition <" + n + "> is not supported yet; supported: latitude, longitude, altitude, altitudeAGL, "
-                     "altitudeMSL, elevation, phi, theta, psi, ubody, vbody, wbody, vnorth, veast, vdown, vt, vc, mach, alpha, beta, gamma");
-  }
-  auto num = [&](const char* k, JsbDim d, const char* unit, double fallback) { return jsb_child_number(f, root, k, d, unit, fallback); };
-  InitialCondition ic;
-  const double elevation = num("elevation", JsbDim::Length, "FT", terrain_alt_m);
-  double alt = elevation;
-  if (root.child("altitude")) alt = elevation + num("altitude", JsbDim::Length, "FT", 0.0);  // above the ground
-  else if (root.child("altitudeAGL")) alt = elevation + num("altitudeAGL", JsbDim::Length, "FT", 0.0);
-  else if (root.child("altitudeMSL")) alt = num("altitudeMSL", JsbDim::Length, "FT", 0.0);
-  ic.position.alt = alt;
-  ic.position.lon = num("longitude", JsbDim::Angle, "RAD", 0.0);
-  const double lat = num("latitude", JsbDim::Angle, "RAD", 0.0);
-  if (std::abs(lat) > 0.5 * M_PI) jsb_fail(f, root.child("latitude"), "latitude outside -90..90 deg");
-  const std::string lat_type = root.child("latitude").attribute("type").value();
-  // JSBSim reads a latitude as geocentric unless it says type="geod".
-  ic.position.lat = (lat_type == "geod" || lat_type == "geodetic") ? lat : geodetic_from_geocentric(lat, alt, earth.ellipsoid);
-  const double alpha = num("alpha", JsbDim::Angle, "DEG", 0.0), beta = num("beta", JsbDim::Angle, "DEG", 0.0);
-  ic.attitude_N.phi = num("phi", JsbDim::Angle, "RAD", 0.0);
-  ic.attitude_N.psi = num("psi", JsbDim::Angle, "RAD", 0.0);
-  ic.attitude_N.theta = num("theta", JsbDim::Angle, "RAD", 0.0);
-  if (root.child("gamma") && !root.child("theta")) {
-    // Wings level: theta = alpha + gamma (JSBSim's initial condition solves the general case).
-    if (ic.attitude_N.phi != 0.0) jsb_fail(f, root.child("gamma"), "gamma with a bank angle is not supported yet");
-    ic.attitude_N.theta = alpha + num("gamma", JsbDim::Angle, "DEG", 0.0);
-  }
-  const Mat3 R_NB = quat_from_euler(ic.attitude_N).toRotationMatrix();
-  // Speeds: body (Earth-relative, no wind here), NED, or an airspeed along alpha and beta.
-  Vec3 uvw(num("ubody", JsbDim::Speed, "FT/SEC", 0.0), num("vbody", JsbDim::Speed, "FT/SEC", 0.0),
-           num("wbody", JsbDim::Speed, "FT/SEC", 0.0));
-  ic.v_EB_N = R_NB * uvw;
-  if (root.child("vnorth") || root.child("veast") || root.child("vdown"))
-    ic.v_EB_N = Vec3(num("vnorth", JsbDim::Speed, "FT/SEC", 0.0), num("veast", JsbDim::Speed, "FT/SEC", 0.0),
-                     num("vdown", JsbDim::Speed, "FT/SEC", 0.0));
-  double vt = -1.0;
-  if (root.child("vt")) vt = num("vt", JsbDim::Speed, "KTS", 0.0);
-  if (root.child("mach") || root.child("vc")) {
-    Atmosphere atm;
-    const AtmosphereSample s = atm.at_geometric(alt);
-    if (root.child("mach")) vt = jsb_number(f, root.child("mach"), JsbDim::None, nullptr) * s.sound_speed;
-    else jsb_fail(f, root.child("vc"), "a calibrated airspeed initial condition is not supported yet (vt and mach are)");
-  }
-  if (vt >= 0.0) ic.v_EB_N = R_NB * (vt * Vec3(std::cos(alpha) * std::cos(beta), std::sin(beta), std::sin(alpha) * std::cos(beta)));
-  ic.w_B = Vec3::Zero();
-  ic.rates_frame = RatesFrame::Earth;  // JSBSim's initial body rates relative to the Earth: zero
-  return ic;
-}
 
 JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptions& options) {
   const auto doc = load_jsbsim_xml(path);
@@ -233,9 +162,17 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
         rs.node = e;
         rs.name = jsbsim_normalise(e.attribute("name").value());
         if (rs.name.empty()) jsb_fail(f, e, "a set needs a name");
-        if (e.child("function")) jsb_fail(f, e, "a set with a <function> value is not supported yet");
-        if (!e.attribute("value")) jsb_fail(f, e, "a set needs a value");
-        rs.set.value = e.attribute("value").as_double();
+        rs.set.where = f.path + ":" + std::to_string(f.line_of(e));
+        if (const pugi::xml_node fn = e.child("function")) {
+          // Computed when the event fires (and each frame while a continuous step holds it).
+          if (e.attribute("value")) jsb_fail(f, e, "a set has a value or a <function>, not both");
+          rs.set.function = static_cast<int>(lo.functions.size());
+          lo.functions.push_back({f.path, fn.offset_debug()});
+        } else if (!e.attribute("value")) {
+          jsb_fail(f, e, "a set needs a value or a <function>");
+        } else {
+          rs.set.value = e.attribute("value").as_double();
+        }
         const std::string action = e.attribute("action").value();
         if (action.empty() || action == "FG_STEP") rs.set.action = JsbAction::Step;
         else if (action == "FG_RAMP") rs.set.action = JsbAction::Ramp;
@@ -267,13 +204,40 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
       return JsbTarget::Ignored;
     }
     if (name == "simulation/do_simple_trim") jsb_fail(f, at, "simulation/do_simple_trim is not supported yet");
+    if (name == "atmosphere/delta-T") return JsbTarget::ZeroOnly;
     return JsbTarget::Property;
   };
   for (const auto& [name, value] : lo.declare) target_of(jsbsim_normalise(name), run);
 
+  // JSBSim's Earth (WGS-84, rotating, J2 with JSBSim's coefficient), US 1976.
+  Scenario& sc = s.scenario;
+  sc.env.earth.shape = EarthShape::Ellipsoid;
+  sc.env.earth.gravity = GravityModel::J2;
+  sc.env.earth.rotating = true;
+  sc.env.earth.j2 = 1.0826266836e-3;  // JSBSim's FGInertial
+  sc.ground_alt_msl = 0.0;
+
   const fs::path dir = fs::path(s.root) / "aircraft" / aircraft;
   const fs::path aircraft_file = dir / (aircraft + ".xml");
   if (!fs::is_regular_file(aircraft_file)) jsb_fail(f, use, "aircraft file not found: " + aircraft_file.string());
+  // The initialisation file first: the engines it starts running are properties of the aircraft.
+  if (use.attribute("initialize")) {
+    const fs::path init = dir / (std::string(use.attribute("initialize").value()) + ".xml");
+    if (!fs::is_regular_file(init)) jsb_fail(f, use, "initialisation file not found: " + init.string());
+    const JsbsimInitialize ini = load_jsbsim_initialize(init.string(), sc.env.earth, sc.ground_alt_msl);
+    sc.initial = ini.initial;
+    sc.ground_alt_msl = ini.terrain_alt_m;
+    if (ini.wind_N_mps.norm() > 0.0) {
+      WindFieldSpec w;
+      w.steady_N_mps = ini.wind_N_mps;
+      sc.env.wind = WindField(w);
+    }
+    for (int e : ini.running)
+      lo.declare.emplace_back(e < 0 ? std::string("propulsion/set-running") : "propulsion/engine[" + std::to_string(e) + "]/set-running", 1.0);
+    if (!ini.trim.empty())
+      jsb_fail(f, use, "the initialisation file asks for a '" + ini.trim + "' trim, which is not supported yet");
+  }
+  lo.declare.emplace_back("simulation/run_id", 0.0);  // JSBSim's run number: fdmkit runs one
   JsbsimAircraft ac = load_jsbsim_aircraft(aircraft_file.string(), lo);
   s.notices.insert(s.notices.end(), ac.notices.begin(), ac.notices.end());
   const JsbsimModel& jm = *ac.model->jsbsim;
@@ -293,25 +257,13 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
     s.events.push_back(std::move(re.ev));
   }
 
-  // The scenario: JSBSim's Earth (WGS-84, rotating, J2 with JSBSim's coefficient), US 1976.
-  Scenario& sc = s.scenario;
   sc.name = s.name;
   sc.source_file = path;
   sc.aircraft_file = aircraft_file.string();
   sc.aircraft = ac.model;
-  sc.env.earth.shape = EarthShape::Ellipsoid;
-  sc.env.earth.gravity = GravityModel::J2;
-  sc.env.earth.rotating = true;
-  sc.env.earth.j2 = 1.0826266836e-3;  // JSBSim's FGInertial
-  sc.ground_alt_msl = 0.0;
   sc.dt = dt;
   sc.duration = s.end_s - s.start_s;
   sc.integrator = IntegratorKind::RK4;
-  if (use.attribute("initialize")) {
-    const fs::path init = dir / (std::string(use.attribute("initialize").value()) + ".xml");
-    if (!fs::is_regular_file(init)) jsb_fail(f, use, "initialisation file not found: " + init.string());
-    sc.initial = load_jsbsim_initialize(init.string(), sc.env.earth, sc.ground_alt_msl);
-  }
   sc.output.file = options.out_csv;
   sc.output.rate_hz = options.output_rate_hz;
   return s;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "fdmkit/base/error.hpp"
 #include "fdmkit/sim/csv_recorder.hpp"
 #include "fdmkit/run/jsbsim_script_run.hpp"
 #include "fdmkit/sim/output_channels.hpp"
@@ -36,7 +37,8 @@ struct EventState {
 
 class ScriptRunner {
  public:
-  ScriptRunner(const JsbsimScript& s, bool quiet) : s_(s), quiet_(quiet), state_(s.events.size()) {
+  ScriptRunner(const JsbsimScript& s, bool quiet)
+      : s_(s), jm_(*s.scenario.aircraft->jsbsim), quiet_(quiet), state_(s.events.size()) {
     for (std::size_t i = 0; i < s.events.size(); ++i) {
       const std::size_t n = s.events[i].sets.size();
       state_[i].original.assign(n, 0.0);
@@ -57,7 +59,8 @@ class ScriptRunner {
           for (std::size_t k = 0; k < e.sets.size(); ++k) {
             const JsbSet& set = e.sets[k];
             es.original[k] = set.slot >= 0 ? v[set.slot] : 0.0;
-            es.target[k] = set.type == JsbSetType::Delta ? es.original[k] + set.value : set.value;
+            const double value = set.function >= 0 ? function_value(set.function, v) : set.value;
+            es.target[k] = set.type == JsbSetType::Delta ? es.original[k] + value : value;
             es.transiting[k] = true;
           }
           es.start_time = t + e.delay;
@@ -76,7 +79,9 @@ class ScriptRunner {
         double value = es.target[k];
         switch (set.action) {
           case JsbAction::Step:
+            // A continuous event recomputes its function every frame (FGScript).
             if (!e.continuous) es.transiting[k] = false;
+            else if (set.function >= 0) value = function_value(set.function, v);
             break;
           case JsbAction::Ramp:
             if (elapsed <= set.tc) value = elapsed / set.tc * span + es.original[k];
@@ -91,6 +96,11 @@ class ScriptRunner {
             break;
           case JsbTarget::Terminate: terminate_ = terminate_ || value != 0.0; break;
           case JsbTarget::Ignored: break;
+          case JsbTarget::ZeroOnly:
+            if (value != 0.0)
+              throw RunError(set.where + ": " + set.name + " = " + std::to_string(value) +
+                             ": fdmkit fixes it for the whole run (only 0 is accepted)");
+            break;
         }
       }
       if (e.notify && !es.notified) {
@@ -107,7 +117,14 @@ class ScriptRunner {
   }
 
  private:
+  double function_value(int k, double* v) const {
+    const JsbsimModel::ScriptFunction& f = jm_.script_functions[static_cast<std::size_t>(k)];
+    jm_.program->evaluate_range(v, f.begin, f.end);
+    return v[f.slot];
+  }
+
   const JsbsimScript& s_;
+  const JsbsimModel& jm_;
   bool quiet_;
   std::vector<EventState> state_;
   bool terminate_ = false;

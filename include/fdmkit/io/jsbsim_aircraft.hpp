@@ -22,6 +22,11 @@ struct JsbsimLoadOptions {
   std::vector<std::pair<std::string, double>> declare;
   struct Read { std::string name, file; int line = 0; };
   std::vector<Read> reads;
+  // A script's <set> values written as <function>s: each compiled after the flight-control system
+  // into a slot of its own (JsbsimModel::script_functions, in this order). offset: the <function>
+  // element's byte offset in `file` (pugixml's offset_debug), so errors name its line.
+  struct Function { std::string file; std::ptrdiff_t offset = 0; };
+  std::vector<Function> functions;
 };
 
 struct JsbsimAircraft {

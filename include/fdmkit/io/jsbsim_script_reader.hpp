@@ -4,6 +4,7 @@
 // JsbsimScript fdmkit can fly (sim/jsbsim_script.hpp).
 #include <string>
 
+#include "fdmkit/io/jsbsim_initialize.hpp"
 #include "fdmkit/sim/jsbsim_script.hpp"
 
 namespace fdmkit {
@@ -16,9 +17,5 @@ struct JsbsimScriptOptions {
 };
 
 JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptions& options = {});
-
-// An <initialize> file (JSBSim's version 1 format) into an initial condition on `earth`, for an
-// aircraft whose terrain is at `terrain_alt_m`. Errors name the file and the element.
-InitialCondition load_jsbsim_initialize(const std::string& path, const EarthModel& earth, double terrain_alt_m);
 
 }  // namespace fdmkit

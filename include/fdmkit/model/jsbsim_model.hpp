@@ -92,6 +92,10 @@ struct JsbsimModel {
   // without components.
   std::shared_ptr<const FcsSystem> fcs;
   std::vector<JsbExternalForce> external_forces;
+  // A script's <set> functions (JsbsimLoadOptions::functions): tape range [begin, end) computes
+  // the value into `slot`. Run by the script between steps, never by the step.
+  struct ScriptFunction { int begin = 0, end = 0, slot = -1; };
+  std::vector<ScriptFunction> script_functions;
 
   // Slots fdmkit writes back for logging and reads (JSBSim's fcs/... positions), -1 if absent.
   struct Outputs {

@@ -29,7 +29,9 @@ struct JsbCondition {
 
 enum class JsbAction { Step, Ramp, Exp };
 enum class JsbSetType { Value, Delta, Bool };
-enum class JsbTarget { Property, Terminate, Ignored };
+// ZeroOnly: a property fdmkit fixes for the run (atmosphere/delta-T): setting it to anything but 0
+// stops the run with an error naming the script's line.
+enum class JsbTarget { Property, Terminate, Ignored, ZeroOnly };
 
 struct JsbSet {
   JsbTarget target = JsbTarget::Property;
@@ -39,6 +41,8 @@ struct JsbSet {
   JsbSetType type = JsbSetType::Value;
   double value = 0.0;
   double tc = 0.0;                      // s, of a ramp or an exponential
+  int function = -1;                    // the value is JsbsimModel::script_functions[function]
+  std::string where;                    // file:line of the <set>, for run-time errors
 };
 
 struct JsbNotify {

@@ -1,0 +1,105 @@
+// A JSBSim script's <set> with a <function>: computed when its event fires, and every frame while a
+// continuous event holds (FGScript's rules), checked against the function's closed form; a
+// property fdmkit fixes for the run (atmosphere/delta-T) stops the run when set to anything but 0.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "fdmkit/io/error.hpp"
+#include "fdmkit/io/jsbsim_script_reader.hpp"
+#include "fdmkit/run/jsbsim_script_run.hpp"
+#include "support/csv_table.hpp"
+
+namespace fdmkit {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A JSBSim root with a 100 lb box (no aerodynamics) and one script whose <run> body is `run`.
+std::string write_root(const std::string& name, const std::string& run, const std::string& init_extra = "") {
+  const fs::path root = fs::temp_directory_path() / ("fdmkit_jsbsim_set_" + name);
+  fs::create_directories(root / "aircraft" / "box");
+  fs::create_directories(root / "scripts");
+  std::ofstream(root / "aircraft" / "box" / "box.xml")
+      << "<?xml version=\"1.0\"?>\n<fdm_config name=\"box\" version=\"2.0\">\n"
+      << " <metrics> <wingarea unit=\"FT2\"> 10 </wingarea> <wingspan unit=\"FT\"> 5 </wingspan> <chord unit=\"FT\"> 2 </chord>\n"
+      << "  <location name=\"AERORP\" unit=\"IN\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location> </metrics>\n"
+      << " <mass_balance> <ixx unit=\"SLUG*FT2\"> 10 </ixx> <iyy unit=\"SLUG*FT2\"> 10 </iyy> <izz unit=\"SLUG*FT2\"> 10 </izz>\n"
+      << "  <emptywt unit=\"LBS\"> 100 </emptywt> <location name=\"CG\" unit=\"IN\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>\n"
+      << " </mass_balance>\n</fdm_config>\n";
+  std::ofstream(root / "aircraft" / "box" / "init.xml")
+      << "<?xml version=\"1.0\"?>\n<initialize name=\"init\"> <altitude unit=\"FT\"> 10000 </altitude> <vt> 100 </vt> "
+      << init_extra << " </initialize>\n";
+  const fs::path script = root / "scripts" / (name + ".xml");
+  std::ofstream(script) << "<?xml version=\"1.0\"?>\n<runscript name=\"" << name << "\">\n <use aircraft=\"box\" initialize=\"init\"/>\n"
+                        << " <run start=\"0\" end=\"2\" dt=\"0.01\">\n" << run << " </run>\n</runscript>\n";
+  return script.string();
+}
+
+const char* kTime = "<property> simulation/sim-time-sec </property>";
+
+TEST(JsbsimScriptSet, FunctionValuesFollowFgScriptsRules) {
+  const std::string run = std::string(
+      "  <property value=\"0\"> test/wave </property> <property value=\"0\"> test/once </property>\n"
+      "  <event name=\"wave\" continuous=\"true\"> <condition> simulation/sim-time-sec ge 0.5 </condition>\n"
+      "   <set name=\"test/wave\"> <function> <sin> <product> <difference> ") + kTime +
+      " <value> 0.5 </value> </difference> <pi/> </product> </sin> </function> </set> </event>\n"
+      "  <event name=\"once\"> <condition> simulation/sim-time-sec ge 1.0 </condition>\n"
+      "   <set name=\"test/once\"> <function> <product> <value> 2 </value> " + kTime + " </product> </function> </set>\n"
+      "   <set name=\"atmosphere/delta-T\" value=\"0\"/> </event>\n";
+  JsbsimScriptOptions o;
+  o.out_csv = (fs::temp_directory_path() / "fdmkit_jsbsim_set_wave.csv").string();
+  const JsbsimScript s = load_jsbsim_script(write_root("wave", run), o);
+  JsbsimRunOptions ro;
+  ro.quiet = true;
+  ro.jsbsim_properties = {"test/wave", "test/once"};
+  run_jsbsim_script(s, ro);
+  const testing::CsvTable t = testing::read_csv(o.out_csv);
+  const auto time = t.values("time_s"), wave = t.values("test/wave"), once = t.values("test/once");
+  ASSERT_GT(time.size(), 15u);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    // Continuous: sin(pi (t - 0.5)) at every frame from 0.5 s on (0 before it fired).
+    const double w = time[i] >= 0.5 - 1e-9 ? std::sin(M_PI * (time[i] - 0.5)) : 0.0;
+    EXPECT_NEAR(wave[i], w, 1e-9) << "t = " << time[i];
+    // Not continuous: computed once, when the event fired at t = 1.0 s, and then held.
+    EXPECT_NEAR(once[i], time[i] >= 1.0 - 1e-9 ? 2.0 : 0.0, 1e-9) << "t = " << time[i];
+  }
+}
+
+TEST(JsbsimScriptSet, AFixedPropertySetToAnotherValueStopsTheRunNamingTheLine) {
+  const std::string run =
+      "  <event name=\"hot day\"> <condition> simulation/sim-time-sec ge 0.2 </condition>\n"
+      "   <set name=\"atmosphere/delta-T\" value=\"10\"/> </event>\n";
+  const JsbsimScript s = load_jsbsim_script(write_root("hot", run));
+  JsbsimRunOptions ro;
+  ro.quiet = true;
+  try {
+    run_jsbsim_script(s, ro);
+    FAIL() << "a non-zero delta-T was accepted";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("hot.xml:6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("atmosphere/delta-T"), std::string::npos) << e.what();
+  }
+}
+
+TEST(JsbsimScriptSet, ASetWithBothAValueAndAFunctionIsRefused) {
+  const std::string run = std::string("  <property value=\"0\"> test/x </property>\n"
+      "  <event name=\"e\"> <condition> simulation/sim-time-sec ge 0.2 </condition>\n"
+      "   <set name=\"test/x\" value=\"1\"> <function> ") + kTime + " </function> </set> </event>\n";
+  EXPECT_THROW(load_jsbsim_script(write_root("both", run)), ModelError);
+}
+
+TEST(JsbsimScriptSet, RunningEnginesOfTheInitialisationFileAreSetRunningProperties) {
+  const JsbsimScript s = load_jsbsim_script(write_root("running", "", "<running> -1 </running> <running> 1 </running>"));
+  const JsbsimModel& jm = *s.scenario.aircraft->jsbsim;
+  const int all = jm.slot_of("propulsion/set-running"), one = jm.slot_of("propulsion/engine[1]/set-running");
+  ASSERT_GE(all, 0);
+  ASSERT_GE(one, 0);
+  EXPECT_EQ(jm.defaults[static_cast<std::size_t>(all)], 1.0);
+  EXPECT_EQ(jm.defaults[static_cast<std::size_t>(one)], 1.0);
+}
+
+}  // namespace
+}  // namespace fdmkit
