@@ -1,0 +1,26 @@
+#pragma once
+// One frame of a JSBSim piston engine and its propeller (FGPiston::Calculate, then
+// FGPropeller::Calculate with the engine's power), explicit and dt-based as JSBSim runs its
+// engines once per frame. No allocation, no string look-up.
+#include "fdmkit/model/jsbsim_piston.hpp"
+
+namespace fdmkit {
+
+struct JsbsimThrusterOutput {
+  double thrust_lbs = 0;    // along the thruster axis
+  double torque_lbsft = 0;  // about the thruster axis: -sense * engine power / omega (FGPropeller's vTorque)
+  double fuel_flow_pps = 0;
+};
+
+// One frame: reads commands/atmosphere from props, advances the engine and propeller state held in
+// props, writes its properties (engine-rpm, propeller-rpm, power-hp, thrust-lbs,
+// fuel-flow-rate-pps/gph, ...). The thrust is that of the RPM at the frame's start; the RPM then
+// moves by the torque difference over dt (FGPropeller). inflow_fps: the air's speed into the
+// propeller disc along the thruster axis; fuel_available: the tanks that feed it are not empty.
+// trimming: settle to steady state for the current commands (FGPropulsion::GetSteadyState:
+// frames of 0.5 s until the thrust changes by less than 1e-4 lbs for 120 frames, 6000 at most).
+JsbsimThrusterOutput jsbsim_piston_propeller_step(const JsbsimPistonPropeller& unit, double* props,
+                                                  double inflow_fps, bool fuel_available, double dt_s,
+                                                  bool trimming);
+
+}  // namespace fdmkit

@@ -1,0 +1,323 @@
+// A JSBSim piston engine and propeller, one frame: FGPiston::Calculate (startup, boost, manifold
+// pressure, air and fuel flow, power, EGT, CHT, oil) and FGPropeller::Calculate (C_T and C_P at
+// the advance ratio, thrust, absorbed power, the RPM's change from the excess torque), in JSBSim's
+// units and order, with its constants (FGJSBBase: 47.88 Pa per psf, 3386.38 Pa per inHg, 550
+// ft lbs/s per hp).
+#include "fdmkit/dynamics/jsbsim_piston.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fdmkit {
+namespace {
+
+constexpr double kPsfToPa = 47.88, kInhgToPa = 3386.38, kHpToFtlbs = 550.0;
+constexpr double kFtToM = 0.3048;
+constexpr double kIn3ToM3 = (1.0 / 1728.0) * (kFtToM * kFtToM * kFtToM);
+constexpr double kRAir = 287.3, kFuelHeat = 47.3e6, kCpAir = 1005.0, kCpFuel = 1700.0;
+constexpr double kFuelDensityLbsGal = 6.02;  // FGEngine's default
+constexpr double kPi = 3.14159265358979323846;
+
+double kelvin_from_degF(double f) { return (f + 459.4) / 1.8; }
+double degF_from_kelvin(double k) { return 1.8 * k - 459.4; }
+
+// FGAtmosphere::PitotTotalPressure: isentropic below Mach 1, Rayleigh's pitot formula above.
+double total_pressure(double mach, double p) {
+  if (mach < 0.0) return p;
+  if (mach < 1.0) return p * std::pow(1.0 + 0.2 * mach * mach, 3.5);
+  return p * 166.92158009316827 * std::pow(mach, 7.0) / std::pow(7.0 * mach * mach - 1.0, 2.5);
+}
+
+double get(const double* props, int slot, double fallback = 0.0) { return slot >= 0 ? props[slot] : fallback; }
+void put(double* props, int slot, double v) {
+  if (slot >= 0) props[slot] = v;
+}
+
+// FGPiston::InitRunning: magnetos on both, the propeller at twice idle, running.
+void init_running(const JsbsimPistonPropeller& u, double* props) {
+  put(props, u.engine.state.magnetos, 3.0);
+  put(props, u.propeller.out.propeller_rpm, 2.0 * u.engine.idle_rpm / u.propeller.gear_ratio);
+  put(props, u.engine.state.running, 1.0);
+}
+
+// One frame of dt seconds; fuel is burnt (fuel-used-lbs) only when `burn`.
+JsbsimThrusterOutput frame(const JsbsimPistonPropeller& u, double* props, double inflow_fps, bool starved,
+                           double dt, bool burn) {
+  const JsbsimPiston& e = u.engine;
+  const JsbsimPropeller& pr = u.propeller;
+  const auto& s = e.state;
+
+  // Inputs: the atmosphere and air data.
+  const double p_amb = get(props, e.in.pressure_psf) * kPsfToPa;
+  const double p_total = total_pressure(get(props, e.in.mach), get(props, e.in.pressure_psf)) * kPsfToPa;
+  const double ram = get(props, e.out.ram_air_factor, e.ram_air_factor);
+  const double p_ram = (p_total - p_amb) * ram + p_amb;
+  const double T_amb = get(props, e.in.temperature_R) / 1.8;
+  const double rho_ft = get(props, e.in.rho_slugs_ft3);
+  const double ias_kts = get(props, e.in.vc_kts);
+  const double throttle = get(props, e.in.throttle);
+  const double mixture = get(props, e.in.mixture);
+  const double ve_param = get(props, e.out.volumetric_efficiency, e.volumetric_efficiency);
+  const double friction_hp = get(props, e.out.friction_hp, e.static_friction_hp);
+  const double isfc = get(props, e.out.bsfc, e.isfc_lbs_hphr);
+  const double starter_gain = get(props, e.out.starter_norm, 1.0);
+  const double cooling = get(props, e.out.cooling_factor, e.cooling_factor);
+
+  // The propeller holds the RPM (it carries the gear ratio).
+  double prop_rpm = get(props, pr.out.propeller_rpm);
+  const double rpm = prop_rpm * pr.gear_ratio;
+  const double mps_fps = rpm * e.stroke_in / 360.0;  // mean piston speed
+
+  // doEngineStartup: fuel is the previous frame's flow.
+  const int magnetos = static_cast<int>(get(props, s.magnetos));
+  const bool spark = magnetos != 0;
+  const bool fuel = get(props, e.out.fuel_flow_pps) > 0.0;
+  const bool cranking = get(props, e.in.starter_cmd) != 0.0;
+  bool running = get(props, s.running) != 0.0;
+  if (running) {
+    if (!spark || !fuel) running = false;
+    if (rpm < e.idle_rpm * 0.8) running = false;
+  } else if (spark && fuel && rpm > e.idle_rpm * 0.8) {
+    running = true;  // also an in-air start, windmilling
+  }
+
+  // doBoostControl
+  int boost_speed = static_cast<int>(get(props, e.out.boost_speed));
+  const bool boosted = e.boost_speeds > 0;
+  if (boosted) {
+    if (e.boost_manual) {
+      boost_speed = std::clamp(boost_speed, 0, e.boost_speeds - 1);
+    } else {
+      if (boost_speed < e.boost_speeds - 1 && p_amb < e.boost_switch_pressure_pa[boost_speed] - e.boost_switch_hysteresis_pa)
+        ++boost_speed;
+      if (boost_speed > 0 && p_amb > e.boost_switch_pressure_pa[boost_speed - 1] + e.boost_switch_hysteresis_pa)
+        --boost_speed;
+    }
+  }
+
+  // doMAP: the manifold follows the impedance divider with a first-order lag.
+  double tmap = get(props, s.tmap_pa);
+  const double zt = (1.0 - throttle) * (1.0 - throttle) * e.z_throttle;
+  const double ze = mps_fps > 0.0 ? e.peak_piston_speed_fps / mps_fps : 999999.0;
+  double dmap = tmap - p_ram * (ze / (ze + e.z_airbox + zt));
+  if (e.map_lag_s > dt) dmap *= dt / e.map_lag_s;
+  tmap -= dmap;
+  const double pmep = (tmap - p_amb) * ve_param;
+  double map = tmap;
+  if (boosted) {
+    const bool takeoff = e.takeoff_boost_on && throttle > 0.98;
+    const double boost_factor = ((e.boost_mul[boost_speed] - 1.0) / e.rated_rpm[boost_speed]) * rpm + 1.0;
+    map = tmap * boost_factor;
+    if (!e.boost_override) map = std::min(map, takeoff ? e.takeoff_map_pa[boost_speed] : e.rated_map_pa[boost_speed]);
+  }
+
+  // doAirFlow
+  const double gamma = 1.3;
+  double mratio = map < 1.0 ? e.compression_ratio : p_amb / map;
+  mratio = std::min(mratio, e.compression_ratio);
+  const double ve = (gamma - 1.0) / gamma + (e.compression_ratio - mratio) / (gamma * (e.compression_ratio - 1.0));
+  const double rho_air = p_amb / (kRAir * T_amb);
+  const double displacement_m3 = e.displacement_in3 * kIn3ToM3;
+  const double v_dot_air = displacement_m3 * (rpm / 60.0) / 2.0 * ve_param * ve;
+  const double m_dot_air = v_dot_air * map / (kRAir * T_amb);
+
+  // Boost loss (FGPiston's doMAP, here with this frame's air flow).
+  double boost_loss_hp = 0.0;
+  if (e.boost_loss_factor > 0.0 && tmap > 0.0) {
+    const double g = 1.414;
+    boost_loss_hp = (tmap * v_dot_air * g / (g - 1.0)) * (std::pow(map / tmap, (g - 1.0) / g) - 1.0) *
+                    e.boost_loss_factor / 745.7;
+  }
+
+  // doFuelFlow: the mixture lever sets the sea-level equivalence ratio.
+  double equivalence = 1.3 * mixture * 101325.0 / p_amb;
+  double m_dot_fuel = m_dot_air * equivalence / 14.7;
+  double fuel_pps = m_dot_fuel * 2.2046;
+  if (starved) equivalence = fuel_pps = m_dot_fuel = 0.0;
+  const double fuel_pph = fuel_pps * 3600.0;
+
+  // doEnginePower
+  double ihp = -friction_hp;
+  double fmep = 0.0;
+  if (running) {
+    const double me = jsbsim_curve(e.mixture, m_dot_air > 0.0 ? m_dot_fuel / m_dot_air : 0.0);
+    fmep = -e.fmep_dynamic_pa * mps_fps * kFtToM - e.fmep_static_pa;
+    const double spark_factor = magnetos != 3 ? e.spark_fail_factor : 1.0;
+    ihp = (fuel_pph / isfc) * me * spark_factor - friction_hp;
+  } else if (cranking) {
+    const double k = rpm < e.starter_rpm ? 1.0 - rpm / e.starter_rpm : 0.0;
+    ihp = e.starter_torque * k * starter_gain * std::max(rpm, 1.0) / 5252.0;
+  }
+  const double pumping_hp = (pmep + fmep) * displacement_m3 * rpm / (e.cycles * 22371.0);
+  const double hp = ihp + pumping_hp - boost_loss_hp;
+  if (ihp < 0.125) running = false;
+
+  // doEGT
+  double egt_K = kelvin_from_degF(get(props, e.out.egt_degF));
+  double combustion = 0.0;
+  if (running && m_dot_air > 0.0) {
+    combustion = jsbsim_curve(e.combustion, equivalence);
+    const double enthalpy = m_dot_fuel * kFuelHeat * combustion * 0.30;
+    egt_K = T_amb + enthalpy / (kCpAir * m_dot_air + kCpFuel * m_dot_fuel);
+  } else {
+    egt_K += (T_amb - egt_K) / 100.0 * dt;
+  }
+  // doCHT
+  double cht_K = kelvin_from_degF(get(props, e.out.cht_degF));
+  {
+    const double area = e.displacement_in3 / 360.0;
+    const double dT = cht_K - T_amb;
+    const double m_dot_cooling = area * ias_kts * cooling * rho_air;
+    const double dq = m_dot_fuel * kFuelHeat * combustion * 0.33 + (-3.95 * m_dot_cooling * dT) +
+                      (-140.0 * rpm * dT / e.max_rpm) + (-95.0 * dT * area);
+    cht_K += dq / (800.0 * e.cylinder_head_mass_kg * e.cylinders) * dt;
+  }
+  // doOilTemperature (with the previous frame's oil pressure), doOilPressure
+  double oil_K = kelvin_from_degF(get(props, e.out.oil_temperature_degF));
+  {
+    const double target = cht_K + 0.667 * (T_amb - cht_K);
+    const double old_pressure = get(props, e.out.oil_pressure_psi);
+    const double tc = old_pressure > 5.0 ? 5000.0 / old_pressure : 1000.0;
+    oil_K += (target - oil_K) / tc * dt;
+  }
+  double oil_psi = std::min(e.oil_relief_valve_psi / e.oil_rpm_max * rpm, e.oil_relief_valve_psi);
+  oil_psi += (e.design_oil_temp_K - oil_K) * e.oil_viscosity_index * oil_psi / e.oil_relief_valve_psi;
+
+  // FGPropeller::Calculate with the engine's power, ft lbs/s.
+  double power = hp * kHpToFtlbs;
+  if (rpm <= 0.1) power = std::max(power, 0.0);
+  const double D = pr.diameter_ft;
+  const double D4 = D * D * D * D, D5 = D4 * D;
+  const double rps = prop_rpm / 60.0;
+  const double vtip = rps * D * kPi;
+  const double sound = get(props, e.in.sound_speed_fps, 1116.45);
+  const double tip_mach = std::sqrt(vtip * vtip + inflow_fps * inflow_fps) / sound;
+  const double J = rps > 0.01 ? inflow_fps / (D * rps) : inflow_fps / D;
+
+  // GetPowerRequired (the constant-speed governor moves the blade first).
+  double pitch = get(props, pr.out.blade_angle, pr.min_pitch_deg);
+  double cp;
+  if (pr.fixed_pitch()) {
+    cp = jsbsim_curve(pr.c_power, J);
+  } else {
+    if (pr.constant_speed) {
+      if (get(props, e.in.feather) == 0.0) {
+        const double rpm_req = pr.min_rpm + (pr.max_rpm - pr.min_rpm) * get(props, e.in.advance);
+        if (prop_rpm > 200.0) pitch -= (rpm_req - prop_rpm) * dt;
+        pitch = std::clamp(pitch, pr.min_pitch_deg, pr.max_pitch_deg);
+      } else {
+        pitch += (pr.max_pitch_deg - pitch) / 300.0;
+      }
+    }
+    cp = jsbsim_curve(pr.c_power, J, pitch);
+  }
+  cp *= pr.cp_factor;
+  if (!pr.cp_mach.empty()) cp *= jsbsim_curve(pr.cp_mach, tip_mach);
+  const double local_rps = std::max(rps, 0.01);
+  const double power_required = cp * local_rps * local_rps * local_rps * D5 * rho_ft;
+  const double power_available = power - power_required;
+
+  double ct = pr.fixed_pitch() ? jsbsim_curve(pr.c_thrust, J) : jsbsim_curve(pr.c_thrust, J, pitch);
+  ct *= pr.ct_factor;
+  if (!pr.ct_mach.empty()) ct *= jsbsim_curve(pr.ct_mach, tip_mach);
+  const double thrust = ct * rps * rps * D4 * rho_ft;
+
+  const double disc_area = 0.25 * D * D * kPi;
+  const double v2 = inflow_fps * std::abs(inflow_fps) + (rho_ft > 0.0 ? 2.0 * thrust / (rho_ft * disc_area) : 0.0);
+  const double v_induced = v2 > 0.0 ? 0.5 * (-inflow_fps + std::sqrt(v2)) : 0.5 * (-inflow_fps - std::sqrt(-v2));
+
+  const double omega = rps * 2.0 * kPi;
+  const double torque = -pr.sense * power / std::max(0.01, omega);
+  const double excess_torque = omega > 0.01 ? power_available / omega : power_available;
+  prop_rpm = std::max(0.0, (rps + (excess_torque / pr.ixx_slugft2) / (2.0 * kPi) * dt) * 60.0);
+
+  // State and properties.
+  put(props, s.running, running ? 1.0 : 0.0);
+  put(props, e.out.set_running, running ? 1.0 : 0.0);  // FGEngine's set-running reads GetRunning
+  put(props, s.tmap_pa, tmap);
+  put(props, e.out.boost_speed, boost_speed);
+  put(props, e.out.boost_loss_hp, boost_loss_hp);
+  put(props, e.out.map_pa, map);
+  put(props, e.out.map_inhg, map / kInhgToPa);
+  put(props, e.out.power_hp, hp);
+  put(props, e.out.fuel_flow_pps, fuel_pps);
+  put(props, e.out.fuel_flow_gph, fuel_pph / kFuelDensityLbsGal);
+  if (burn && !starved) put(props, e.out.fuel_used_lbs, get(props, e.out.fuel_used_lbs) + fuel_pps * dt);
+  put(props, e.out.afr, m_dot_fuel > 0.0 ? m_dot_air / m_dot_fuel : 0.0);
+  put(props, e.out.egt_degF, degF_from_kelvin(egt_K));
+  put(props, e.out.cht_degF, degF_from_kelvin(cht_K));
+  put(props, e.out.oil_temperature_degF, degF_from_kelvin(oil_K));
+  put(props, e.out.oil_pressure_psi, oil_psi);
+  put(props, pr.out.propeller_rpm, prop_rpm);
+  put(props, pr.out.engine_rpm, prop_rpm * pr.gear_ratio);
+  put(props, pr.out.thrust_lbs, thrust);
+  put(props, pr.out.advance_ratio, J);
+  put(props, pr.out.blade_angle, pitch);
+  put(props, pr.out.thrust_coefficient, ct);
+  put(props, pr.out.helical_tip_mach, tip_mach);
+  put(props, pr.out.induced_velocity_fps, v_induced);
+  put(props, pr.out.power_ftlbps, power_required);
+  put(props, pr.out.torque_ftlb, torque);
+  return {thrust, torque, fuel_pps};
+}
+
+}  // namespace
+
+JsbsimThrusterOutput jsbsim_piston_propeller_step(const JsbsimPistonPropeller& unit, double* props,
+                                                  double inflow_fps, bool fuel_available, double dt_s,
+                                                  bool trimming) {
+  const JsbsimPiston& e = unit.engine;
+  const auto& s = e.state;
+  // FGPiston::ResetToIC, on the first frame: the manifold and the temperatures at ambient.
+  if (get(props, s.initialised) == 0.0) {
+    put(props, s.initialised, 1.0);
+    put(props, s.tmap_pa, get(props, e.in.pressure_psf) * kPsfToPa);
+    const double T_degF = degF_from_kelvin(get(props, e.in.temperature_R) / 1.8);
+    put(props, e.out.egt_degF, T_degF);
+    put(props, e.out.cht_degF, T_degF);
+    put(props, e.out.oil_temperature_degF, T_degF);
+  }
+  // propulsion/magneto_cmd is a command: the engine takes it when it changes (FGPropulsion::SetMagnetos).
+  const double magneto_cmd = get(props, e.in.magneto_cmd);
+  if (magneto_cmd != get(props, s.last_magneto_cmd)) {
+    put(props, s.last_magneto_cmd, magneto_cmd);
+    put(props, s.magnetos, magneto_cmd);
+  }
+  // propulsion/engine[i]/set-running: written to 1 while stopped, the engine starts at once
+  // (FGPiston::InitRunning); written to 0 while running, it stops (FGEngine::SetRunning).
+  const bool was_running = get(props, s.running) != 0.0;
+  const double set_running = get(props, e.out.set_running, was_running ? 1.0 : 0.0);
+  if (set_running > 0.0 && !was_running) init_running(unit, props);
+  if (set_running <= 0.0 && was_running) put(props, s.running, 0.0);
+  // propulsion/set-running: FGPropulsion::InitRunning(n) when written (-1: every engine, n: engine
+  // n): throttle and mixture to 1, the engine started, then the steady state.
+  bool settle = trimming;
+  const double all = get(props, e.in.set_running_all);
+  if (e.in.set_running_all >= 0 && all != get(props, s.last_set_running_all)) {
+    put(props, s.last_set_running_all, all);
+    if (all < 0.0 || static_cast<int>(all) == unit.index) {
+      for (int slot : {e.in.throttle, e.in.throttle_cmd, e.in.mixture, e.in.mixture_cmd}) put(props, slot, 1.0);
+      init_running(unit, props);
+      settle = true;
+    }
+  }
+  const bool starved = !fuel_available;
+  if (!settle) return frame(unit, props, inflow_fps, starved, dt_s, true);
+
+  // FGPropulsion::GetSteadyState: frames of 0.5 s until the thrust holds still.
+  JsbsimThrusterOutput out{};
+  double last = -1.0;
+  int steady_count = 0;
+  for (int j = 0; j < 6000; ++j) {
+    out = frame(unit, props, inflow_fps, starved, 0.5, false);
+    if (std::abs(last - out.thrust_lbs) < 0.0001) {
+      if (++steady_count > 120) break;
+    } else {
+      steady_count = 0;
+    }
+    last = out.thrust_lbs;
+  }
+  return out;
+}
+
+}  // namespace fdmkit

@@ -1,0 +1,35 @@
+#pragma once
+// Reading a JSBSim <piston_engine> file and its <propeller> thruster file into a
+// JsbsimPistonPropeller (FGPiston's and FGPropeller's constructors define every element), and
+// declaring the properties FGEngine, FGPiston and FGPropeller bind for the engine's number.
+#include <string>
+
+#include <pugixml.hpp>
+
+#include "fdmkit/model/jsbsim_piston.hpp"
+#include "jsbsim_tape.hpp"
+
+namespace fdmkit {
+
+// engine_root: <piston_engine> of the engine file, thruster_root: <propeller> of the thruster file;
+// declares/reads the unit's properties for engine number `index` on the tape. The files are named
+// by path (read again for the lines of errors when the documents came from load_jsbsim_xml).
+// aircraft_thruster: the aircraft's <thruster> element, where JSBSim reads <sense> and
+// <p_factor> (FGPropeller looks in the thruster element's parent); absent: the propeller file's.
+JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, const std::string& engine_file,
+                                         const pugi::xml_node& thruster_root, const std::string& thruster_file,
+                                         int index, JsbsimTape& tape,
+                                         const pugi::xml_node& aircraft_thruster = pugi::xml_node(),
+                                         const JsbFile* aircraft_file = nullptr);
+// The same with the files' lines already at hand.
+JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, const JsbFile& engine_file,
+                                         const pugi::xml_node& thruster_root, const JsbFile& thruster_file,
+                                         int index, JsbsimTape& tape,
+                                         const pugi::xml_node& aircraft_thruster = pugi::xml_node(),
+                                         const JsbFile* aircraft_file = nullptr);
+
+// Loads both files (for tests and tools): the root elements must be <piston_engine> and <propeller>.
+JsbsimPistonPropeller load_jsbsim_piston(const std::string& engine_path, const std::string& thruster_path,
+                                         int index, JsbsimTape& tape);
+
+}  // namespace fdmkit
