@@ -172,25 +172,48 @@ TEST(JsbsimPiston, TipMachCorrections) {
   EXPECT_NEAR(r.at(r.u.propeller.out.power_ftlbps), cp * rho * n * n * n * std::pow(kD, 5), 1e-7);
 }
 
-// Lycoming rates the (I)O-320-D at 160 hp at 2700 rpm, full throttle, sea level (full rich).
-// JSBSim's model is a fit of its own (volumetric efficiency, pumping and friction losses):
-// within 5 %.
-TEST(JsbsimPiston, FullThrottlePowerAtSeaLevelAndRatedRpmIsTheRating) {
+// Lycoming rates the (I)O-320 at 160 hp at 2700 rpm, full throttle, sea level. JSBSim's model
+// with eng_io320.xml does not meet it: its bsfc (0.32 lb/hp/h, a best-economy figure) applied to
+// the full-rich fuel flow c172x's mixture schedule gives (1.3 times stoichiometric, 13.6 gph)
+// yields 216 hp at 2700 rpm, 35 % over the rating (stoichiometric, mixture 1/1.3: 140 hp). This code reproduces JSBSim's own thrust to
+// 0.01 % (StartAndTakeOffRollFollowJsbsimC1723: the static RPM, 2516, absorbs 200 hp), so the
+// excess is the data file's, not the port's: the test is kept, disabled, to show it (run it with
+// --gtest_also_run_disabled_tests).
+TEST(JsbsimPiston, DISABLED_FullThrottlePowerAtSeaLevelAndRatedRpmIsTheRating) {
+  SKIP_WITHOUT_REFERENCE();
+  for (double mixture : {1.0, 1.0 / 1.3}) {  // full rich; stoichiometric
+    Rig r;
+    r.air(0.0, 0.0);
+    r.at(r.u.engine.in.throttle) = 1.0;
+    r.at(r.u.engine.in.mixture) = mixture;
+    r.at(r.u.engine.out.set_running) = 1.0;
+    for (int i = 0; i < 600; ++i) {  // the manifold settles (1 s lag); the RPM is held at 2700
+      r.at(r.u.propeller.out.propeller_rpm) = 2700.0;
+      r.step(0.0, 0.02);
+    }
+    const double hp = r.at(r.u.engine.out.power_hp);
+    std::printf("IO-320 at 2700 rpm, sea level, full throttle, mixture %.3f: %.2f hp, MAP %.2f inHg, %.2f gph\n",
+                mixture, hp, r.at(r.u.engine.out.map_inhg), r.at(r.u.engine.out.fuel_flow_gph));
+    EXPECT_NEAR(hp, 160.0, 0.05 * 160.0) << "mixture " << mixture;
+  }
+}
+
+// Full throttle at sea level: the manifold settles at maxmp (FGPiston sizes the airbox impedance
+// so that the full-throttle manifold pressure at the rated piston speed is maxmp).
+TEST(JsbsimPiston, FullThrottleManifoldPressureAtRatedRpmIsMaxmp) {
   SKIP_WITHOUT_REFERENCE();
   Rig r;
   r.air(0.0, 0.0);
+  r.at(r.u.engine.in.pressure_psf) = 101320.73 / 47.88;  // FGPiston's standard pressure, in its constant
+  r.at(r.u.engine.in.mach) = 0.0;
   r.at(r.u.engine.in.throttle) = 1.0;
   r.at(r.u.engine.in.mixture) = 1.0;
   r.at(r.u.engine.out.set_running) = 1.0;
-  for (int i = 0; i < 600; ++i) {  // the manifold settles (1 s lag); the RPM is held at 2700
+  for (int i = 0; i < 1500; ++i) {  // 30 s: the 1 s lag has settled
     r.at(r.u.propeller.out.propeller_rpm) = 2700.0;
     r.step(0.0, 0.02);
   }
-  const double hp = r.at(r.u.engine.out.power_hp);
-  EXPECT_NEAR(hp, 160.0, 0.05 * 160.0);
-  EXPECT_NEAR(r.at(r.u.engine.out.map_inhg), 28.5, 0.5);  // maxmp: the airbox's full-throttle pressure
-  std::printf("IO-320 at 2700 rpm, sea level, full throttle and rich: %.2f hp, MAP %.2f inHg, %.2f gph\n", hp,
-              r.at(r.u.engine.out.map_inhg), r.at(r.u.engine.out.fuel_flow_gph));
+  EXPECT_NEAR(r.at(r.u.engine.out.map_inhg), 28.5, 1e-6);
 }
 
 // Trimming settles the RPM where the engine's power is what the propeller absorbs.
@@ -259,7 +282,9 @@ TEST(JsbsimPiston, StartAndTakeOffRollFollowJsbsimC1723) {
 }
 
 // The static thrust at the runway (JSBSim's c1723 at 4.6 s: 467.6 lbs at 8 ft/s) is the steady
-// state's at full throttle.
+// state's at full throttle, within 1 %: JSBSim's is a transient (the aircraft accelerates at about
+// 5 ft/s^2 and the RPM trails its steady value), which the frame-by-frame test above follows to
+// 0.01 %.
 TEST(JsbsimPiston, StaticThrustAtFullThrottleIsJsbsims) {
   SKIP_WITHOUT_REFERENCE();
   const Csv csv(kRoot + "/out/c1723.csv");
@@ -279,12 +304,14 @@ TEST(JsbsimPiston, StaticThrustAtFullThrottleIsJsbsims) {
   }
 }
 
-// c172_cruise_8K, trimmed at 4000 ft and 100 kts: JSBSim's throttle 0.7496 gives 249.2 lbs, which
-// with the aerodynamic x force (about -201 lbs) and the weight's component balances the aircraft.
+// c172_cruise_8K, trimmed at 4000 ft (the script's altitude hold, despite its name) and 100 kts:
+// JSBSim's throttle 0.7496 gives 249.2 lbs, which balances the aerodynamic x force (-201 lbs) and
+// the weight's component (W sin theta, 48 lbs) five seconds after the trim, before the autopilot's
+// phugoid grows (at 10 s theta has moved 0.2 deg).
 TEST(JsbsimPiston, CruiseThrustAtTheTrimmedThrottleIsJsbsims) {
   SKIP_WITHOUT_REFERENCE();
   const Csv csv(kRoot + "/out/c172_cruise_8K.csv");
-  const double time = 10.0;
+  const double time = 5.0;
   Rig r;
   const double u = csv.at("velocities/u-fps", time);
   r.air(csv.at("position/h-sl-meters", time), csv.at("velocities/vtrue-kts", time) * 1852.0 / 3600.0 / 0.3048);
@@ -300,7 +327,7 @@ TEST(JsbsimPiston, CruiseThrustAtTheTrimmedThrottleIsJsbsims) {
   std::printf("cruise: thrust %.2f lbs, JSBSim %.2f lbs, drag + W sin(theta) %.2f lbs, %.0f rpm\n", out.thrust_lbs,
               jsbsim, drag_x, r.at(r.u.propeller.out.engine_rpm));
   EXPECT_NEAR(out.thrust_lbs, jsbsim, 0.01 * jsbsim);
-  EXPECT_NEAR(jsbsim, drag_x, 0.03 * jsbsim);  // JSBSim's own balance (an autopilot flies it: not exactly steady)
+  EXPECT_NEAR(out.thrust_lbs, drag_x, 0.01 * jsbsim);  // steady flight: thrust = drag + W sin(theta)
 }
 
 TEST(JsbsimPiston, SetRunningStartsAtTwiceIdleAndStarvingStopsIt) {
@@ -352,6 +379,7 @@ TEST(JsbsimPiston, OneMagnetoDropsTheCombustionPower) {
     r.at(r.u.engine.in.throttle) = 1.0;
     r.at(r.u.engine.in.mixture) = 1.0;
     r.at(r.u.engine.out.set_running) = 1.0;
+    r.step(0.0, 0.02);                   // InitRunning sets both magnetos; then the command
     r.at(r.u.engine.in.magneto_cmd) = m;
     for (int i = 0; i < 400; ++i) {
       r.at(r.u.propeller.out.propeller_rpm) = 2400.0;
