@@ -1,4 +1,4 @@
-// A JSBSim piston engine and propeller, one frame: FGPiston::Calculate (startup, boost, manifold
+// A JSBSim piston engine (or electric motor) and propeller, one frame: FGPiston::Calculate (startup, boost, manifold
 // pressure, air and fuel flow, power, EGT, CHT, oil) and FGPropeller::Calculate (C_T and C_P at
 // the advance ratio, thrust, absorbed power, the RPM's change from the excess torque), in JSBSim's
 // units and order, with its constants (FGJSBBase: 47.88 Pa per psf, 3386.38 Pa per inHg, 550
@@ -40,6 +40,73 @@ void init_running(const JsbsimPistonPropeller& u, double* props) {
   put(props, u.engine.state.running, 1.0);
 }
 
+// FGPropeller::Calculate with the engine's power (hp): thrust from the RPM at the frame's start,
+// then the RPM moved by the excess torque over dt; writes the propeller's properties.
+JsbsimThrusterOutput propeller_frame(const JsbsimPropeller& pr, double* props, double hp, double inflow_fps,
+                                     double dt) {
+  double prop_rpm = get(props, pr.out.propeller_rpm);
+  const double rpm = prop_rpm * pr.gear_ratio;
+  const double rho_ft = get(props, pr.in.rho_slugs_ft3);
+  double power = hp * kHpToFtlbs;
+  if (rpm <= 0.1) power = std::max(power, 0.0);
+  const double D = pr.diameter_ft;
+  const double D4 = D * D * D * D, D5 = D4 * D;
+  const double rps = prop_rpm / 60.0;
+  const double vtip = rps * D * kPi;
+  const double sound = get(props, pr.in.sound_speed_fps, 1116.45);
+  const double tip_mach = std::sqrt(vtip * vtip + inflow_fps * inflow_fps) / sound;
+  const double J = rps > 0.01 ? inflow_fps / (D * rps) : inflow_fps / D;
+
+  // GetPowerRequired (the constant-speed governor moves the blade first).
+  double pitch = get(props, pr.out.blade_angle, pr.min_pitch_deg);
+  double cp;
+  if (pr.fixed_pitch()) {
+    cp = jsbsim_curve(pr.c_power, J);
+  } else {
+    if (pr.constant_speed) {
+      if (get(props, pr.in.feather) == 0.0) {
+        const double rpm_req = pr.min_rpm + (pr.max_rpm - pr.min_rpm) * get(props, pr.in.advance);
+        if (prop_rpm > 200.0) pitch -= (rpm_req - prop_rpm) * dt;
+        pitch = std::clamp(pitch, pr.min_pitch_deg, pr.max_pitch_deg);
+      } else {
+        pitch += (pr.max_pitch_deg - pitch) / 300.0;
+      }
+    }
+    cp = jsbsim_curve(pr.c_power, J, pitch);
+  }
+  cp *= pr.cp_factor;
+  if (!pr.cp_mach.empty()) cp *= jsbsim_curve(pr.cp_mach, tip_mach);
+  const double local_rps = std::max(rps, 0.01);
+  const double power_required = cp * local_rps * local_rps * local_rps * D5 * rho_ft;
+  const double power_available = power - power_required;
+
+  double ct = pr.fixed_pitch() ? jsbsim_curve(pr.c_thrust, J) : jsbsim_curve(pr.c_thrust, J, pitch);
+  ct *= pr.ct_factor;
+  if (!pr.ct_mach.empty()) ct *= jsbsim_curve(pr.ct_mach, tip_mach);
+  const double thrust = ct * rps * rps * D4 * rho_ft;
+
+  const double disc_area = 0.25 * D * D * kPi;
+  const double v2 = inflow_fps * std::abs(inflow_fps) + (rho_ft > 0.0 ? 2.0 * thrust / (rho_ft * disc_area) : 0.0);
+  const double v_induced = v2 > 0.0 ? 0.5 * (-inflow_fps + std::sqrt(v2)) : 0.5 * (-inflow_fps - std::sqrt(-v2));
+
+  const double omega = rps * 2.0 * kPi;
+  const double torque = -pr.sense * power / std::max(0.01, omega);
+  const double excess_torque = omega > 0.01 ? power_available / omega : power_available;
+  prop_rpm = std::max(0.0, (rps + (excess_torque / pr.ixx_slugft2) / (2.0 * kPi) * dt) * 60.0);
+
+  put(props, pr.out.propeller_rpm, prop_rpm);
+  put(props, pr.out.engine_rpm, prop_rpm * pr.gear_ratio);
+  put(props, pr.out.thrust_lbs, thrust);
+  put(props, pr.out.advance_ratio, J);
+  put(props, pr.out.blade_angle, pitch);
+  put(props, pr.out.thrust_coefficient, ct);
+  put(props, pr.out.helical_tip_mach, tip_mach);
+  put(props, pr.out.induced_velocity_fps, v_induced);
+  put(props, pr.out.power_ftlbps, power_required);
+  put(props, pr.out.torque_ftlb, torque);
+  return {thrust, torque, 0.0};
+}
+
 // One frame of dt seconds; fuel is burnt (fuel-used-lbs) only when `burn`.
 JsbsimThrusterOutput frame(const JsbsimPistonPropeller& u, double* props, double inflow_fps, bool starved,
                            double dt, bool burn) {
@@ -53,7 +120,6 @@ JsbsimThrusterOutput frame(const JsbsimPistonPropeller& u, double* props, double
   const double ram = get(props, e.out.ram_air_factor, e.ram_air_factor);
   const double p_ram = (p_total - p_amb) * ram + p_amb;
   const double T_amb = get(props, e.in.temperature_R) / 1.8;
-  const double rho_ft = get(props, e.in.rho_slugs_ft3);
   const double ias_kts = get(props, e.in.vc_kts);
   const double throttle = get(props, e.in.throttle);
   const double mixture = get(props, e.in.mixture);
@@ -64,8 +130,7 @@ JsbsimThrusterOutput frame(const JsbsimPistonPropeller& u, double* props, double
   const double cooling = get(props, e.out.cooling_factor, e.cooling_factor);
 
   // The propeller holds the RPM (it carries the gear ratio).
-  double prop_rpm = get(props, pr.out.propeller_rpm);
-  const double rpm = prop_rpm * pr.gear_ratio;
+  const double rpm = get(props, pr.out.propeller_rpm) * pr.gear_ratio;
   const double mps_fps = rpm * e.stroke_in / 360.0;  // mean piston speed
 
   // doEngineStartup: fuel is the previous frame's flow.
@@ -183,54 +248,6 @@ JsbsimThrusterOutput frame(const JsbsimPistonPropeller& u, double* props, double
   double oil_psi = std::min(e.oil_relief_valve_psi / e.oil_rpm_max * rpm, e.oil_relief_valve_psi);
   oil_psi += (e.design_oil_temp_K - oil_K) * e.oil_viscosity_index * oil_psi / e.oil_relief_valve_psi;
 
-  // FGPropeller::Calculate with the engine's power, ft lbs/s.
-  double power = hp * kHpToFtlbs;
-  if (rpm <= 0.1) power = std::max(power, 0.0);
-  const double D = pr.diameter_ft;
-  const double D4 = D * D * D * D, D5 = D4 * D;
-  const double rps = prop_rpm / 60.0;
-  const double vtip = rps * D * kPi;
-  const double sound = get(props, e.in.sound_speed_fps, 1116.45);
-  const double tip_mach = std::sqrt(vtip * vtip + inflow_fps * inflow_fps) / sound;
-  const double J = rps > 0.01 ? inflow_fps / (D * rps) : inflow_fps / D;
-
-  // GetPowerRequired (the constant-speed governor moves the blade first).
-  double pitch = get(props, pr.out.blade_angle, pr.min_pitch_deg);
-  double cp;
-  if (pr.fixed_pitch()) {
-    cp = jsbsim_curve(pr.c_power, J);
-  } else {
-    if (pr.constant_speed) {
-      if (get(props, e.in.feather) == 0.0) {
-        const double rpm_req = pr.min_rpm + (pr.max_rpm - pr.min_rpm) * get(props, e.in.advance);
-        if (prop_rpm > 200.0) pitch -= (rpm_req - prop_rpm) * dt;
-        pitch = std::clamp(pitch, pr.min_pitch_deg, pr.max_pitch_deg);
-      } else {
-        pitch += (pr.max_pitch_deg - pitch) / 300.0;
-      }
-    }
-    cp = jsbsim_curve(pr.c_power, J, pitch);
-  }
-  cp *= pr.cp_factor;
-  if (!pr.cp_mach.empty()) cp *= jsbsim_curve(pr.cp_mach, tip_mach);
-  const double local_rps = std::max(rps, 0.01);
-  const double power_required = cp * local_rps * local_rps * local_rps * D5 * rho_ft;
-  const double power_available = power - power_required;
-
-  double ct = pr.fixed_pitch() ? jsbsim_curve(pr.c_thrust, J) : jsbsim_curve(pr.c_thrust, J, pitch);
-  ct *= pr.ct_factor;
-  if (!pr.ct_mach.empty()) ct *= jsbsim_curve(pr.ct_mach, tip_mach);
-  const double thrust = ct * rps * rps * D4 * rho_ft;
-
-  const double disc_area = 0.25 * D * D * kPi;
-  const double v2 = inflow_fps * std::abs(inflow_fps) + (rho_ft > 0.0 ? 2.0 * thrust / (rho_ft * disc_area) : 0.0);
-  const double v_induced = v2 > 0.0 ? 0.5 * (-inflow_fps + std::sqrt(v2)) : 0.5 * (-inflow_fps - std::sqrt(-v2));
-
-  const double omega = rps * 2.0 * kPi;
-  const double torque = -pr.sense * power / std::max(0.01, omega);
-  const double excess_torque = omega > 0.01 ? power_available / omega : power_available;
-  prop_rpm = std::max(0.0, (rps + (excess_torque / pr.ixx_slugft2) / (2.0 * kPi) * dt) * 60.0);
-
   // State and properties.
   put(props, s.running, running ? 1.0 : 0.0);
   put(props, e.out.set_running, running ? 1.0 : 0.0);  // FGEngine's set-running reads GetRunning
@@ -248,17 +265,28 @@ JsbsimThrusterOutput frame(const JsbsimPistonPropeller& u, double* props, double
   put(props, e.out.cht_degF, degF_from_kelvin(cht_K));
   put(props, e.out.oil_temperature_degF, degF_from_kelvin(oil_K));
   put(props, e.out.oil_pressure_psi, oil_psi);
-  put(props, pr.out.propeller_rpm, prop_rpm);
-  put(props, pr.out.engine_rpm, prop_rpm * pr.gear_ratio);
-  put(props, pr.out.thrust_lbs, thrust);
-  put(props, pr.out.advance_ratio, J);
-  put(props, pr.out.blade_angle, pitch);
-  put(props, pr.out.thrust_coefficient, ct);
-  put(props, pr.out.helical_tip_mach, tip_mach);
-  put(props, pr.out.induced_velocity_fps, v_induced);
-  put(props, pr.out.power_ftlbps, power_required);
-  put(props, pr.out.torque_ftlb, torque);
-  return {thrust, torque, fuel_pps};
+  JsbsimThrusterOutput out = propeller_frame(pr, props, hp, inflow_fps, dt);
+  out.fuel_flow_pps = fuel_pps;
+  return out;
+}
+
+// FGPropulsion::GetSteadyState: frames of 0.5 s until the thrust changes by less than 1e-4 lbs
+// for 120 frames (6000 at most).
+template <class Frame>
+JsbsimThrusterOutput steady_state(const Frame& one_frame) {
+  JsbsimThrusterOutput out{};
+  double last = -1.0;
+  int steady_count = 0;
+  for (int j = 0; j < 6000; ++j) {
+    out = one_frame();
+    if (std::abs(last - out.thrust_lbs) < 0.0001) {
+      if (++steady_count > 120) break;
+    } else {
+      steady_count = 0;
+    }
+    last = out.thrust_lbs;
+  }
+  return out;
 }
 
 }  // namespace
@@ -303,21 +331,19 @@ JsbsimThrusterOutput jsbsim_piston_propeller_step(const JsbsimPistonPropeller& u
   }
   const bool starved = !fuel_available;
   if (!settle) return frame(unit, props, inflow_fps, starved, dt_s, true);
+  return steady_state([&] { return frame(unit, props, inflow_fps, starved, 0.5, false); });
+}
 
-  // FGPropulsion::GetSteadyState: frames of 0.5 s until the thrust holds still.
-  JsbsimThrusterOutput out{};
-  double last = -1.0;
-  int steady_count = 0;
-  for (int j = 0; j < 6000; ++j) {
-    out = frame(unit, props, inflow_fps, starved, 0.5, false);
-    if (std::abs(last - out.thrust_lbs) < 0.0001) {
-      if (++steady_count > 120) break;
-    } else {
-      steady_count = 0;
-    }
-    last = out.thrust_lbs;
-  }
-  return out;
+JsbsimThrusterOutput jsbsim_electric_propeller_step(const JsbsimElectricPropeller& unit, double* props,
+                                                    double inflow_fps, double dt_s, bool trimming) {
+  // FGElectric::Calculate: no start-up, no fuel; the motor's power follows the throttle at once.
+  const auto run = [&](double dt) {
+    const double hp = unit.engine.power_watts * get(props, unit.engine.in.throttle) / 745.7;
+    put(props, unit.engine.out.power_hp, hp);
+    return propeller_frame(unit.propeller, props, hp, inflow_fps, dt);
+  };
+  if (!trimming) return run(dt_s);
+  return steady_state([&] { return run(0.5); });
 }
 
 }  // namespace fdmkit

@@ -28,6 +28,7 @@ constexpr UnitFactor kFactors[] = {
     {"IN3", "IN3", 1.0}, {"IN3", "CC", 1.0 / 16.387064}, {"IN3", "FT3", 1728.0}, {"IN3", "M3", 35.3146667 * 1728.0},
     {"IN3", "LTR", 61.0237},
     {"HP", "HP", 1.0}, {"HP", "WATTS", 0.001341022}, {"HP", "KW", 1.341022},
+    {"WATTS", "WATTS", 1.0}, {"WATTS", "HP", 1.0 / 0.001341022}, {"WATTS", "KW", 1000.0},
     {"LBS/HP*HR", "LBS/HP*HR", 1.0}, {"LBS/HP*HR", "KG/KW*HR", 1.0 / 0.6083},
     {"IN", "IN", 1.0}, {"IN", "FT", 12.0}, {"IN", "M", 1.0 / 0.0254}, {"IN", "CM", 1.0 / 2.54},
     {"FT", "FT", 1.0}, {"FT", "IN", 1.0 / 12.0}, {"FT", "M", 1.0 / 0.3048}, {"FT", "CM", 1.0 / 30.48},
@@ -383,7 +384,56 @@ int ensure(JsbsimTape& tape, const std::string& name, double value = 0.0) {
   return s >= 0 ? s : tape.declare(name, value);
 }
 
+// FGPropeller's properties and what it reads.
+void declare_propeller(JsbsimTape& tape, int index, const JsbFile& tf, const pugi::xml_node& root, JsbsimPropeller& pr) {
+  const std::string k = "[" + std::to_string(index) + "]";
+  const std::string base = "propulsion/engine" + k + "/";
+  pr.in.rho_slugs_ft3 = tape.read("atmosphere/rho-slugs_ft3", tf, root);
+  pr.in.sound_speed_fps = tape.read("atmosphere/a-fps", tf, root);
+  pr.in.advance = ensure(tape, "fcs/advance-pos-norm" + k);
+  pr.in.feather = ensure(tape, "fcs/feather-pos-norm" + k);
+  auto& po = pr.out;
+  po.engine_rpm = tape.declare(base + "engine-rpm", 0.0);
+  po.propeller_rpm = tape.declare(base + "propeller-rpm", 0.0);
+  po.thrust_lbs = tape.declare(base + "thrust-lbs", 0.0);
+  po.advance_ratio = tape.declare(base + "advance-ratio", 0.0);
+  po.blade_angle = tape.declare(base + "blade-angle", pr.min_pitch_deg);
+  po.thrust_coefficient = tape.declare(base + "thrust-coefficient", 0.0);
+  po.helical_tip_mach = tape.declare(base + "helical-tip-Mach", 0.0);
+  po.constant_speed_mode = tape.declare(base + "constant-speed-mode", pr.constant_speed ? 1.0 : 0.0);
+  po.induced_velocity_fps = tape.declare(base + "prop-induced-velocity_fps", 0.0);
+  po.power_ftlbps = tape.declare(base + "propeller-power-ftlbps", 0.0);
+  po.torque_ftlb = tape.declare(base + "propeller-torque-ftlb", 0.0);
+  po.sense = tape.declare(base + "propeller-sense", pr.sense);
+}
+
+constexpr Child kElectricChildren[] = {{"power", "WATTS"}};
+
 }  // namespace
+
+JsbsimElectricPropeller read_jsbsim_electric(const pugi::xml_node& engine_root, const JsbFile& ef,
+                                             const pugi::xml_node& thruster_root, const JsbFile& tf, int index,
+                                             JsbsimTape& tape, const pugi::xml_node& aircraft_thruster,
+                                             const JsbFile* aircraft_file) {
+  if (std::strcmp(engine_root.name(), "electric_engine") != 0)
+    jsb_fail(ef, engine_root, "expected <electric_engine> as the engine file's root element");
+  if (std::strcmp(thruster_root.name(), "propeller") != 0)
+    jsb_fail(tf, thruster_root, "an electric engine drives a <propeller>; expected it as the thruster file's root element");
+  if (index < 0) jsb_fail(ef, engine_root, "negative engine number");
+  JsbsimElectricPropeller u;
+  u.index = index;
+  check_children(ef, engine_root, kElectricChildren, "none", "electric engine");
+  if (engine_root.child("table")) jsb_fail(ef, engine_root.child("table"), "an electric engine has no tables");
+  u.engine.power_watts = param(ef, engine_root, kElectricChildren, "power", u.engine.power_watts);
+  if (!(u.engine.power_watts >= 0.0)) jsb_fail(ef, engine_root.child("power"), "the power must not be negative");
+  read_propeller(tf, thruster_root, aircraft_thruster, aircraft_file, u.propeller);
+  const std::string k = "[" + std::to_string(index) + "]";
+  u.engine.in.throttle = ensure(tape, "fcs/throttle-pos-norm" + k);
+  u.engine.out.power_hp = tape.declare("propulsion/engine" + k + "/power-hp", 0.0);
+  tape.declare("propulsion/engine" + k + "/set-running", 1.0);
+  declare_propeller(tape, index, tf, thruster_root, u.propeller);
+  return u;
+}
 
 JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, const JsbFile& ef,
                                          const pugi::xml_node& thruster_root, const JsbFile& tf, int index,
@@ -405,8 +455,6 @@ JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, cons
   // Commands: FGFCS's positions (the aircraft declares them per engine) and FGPropulsion's.
   e.in.throttle = ensure(tape, "fcs/throttle-pos-norm" + k);
   e.in.mixture = ensure(tape, "fcs/mixture-pos-norm" + k);
-  e.in.advance = ensure(tape, "fcs/advance-pos-norm" + k);
-  e.in.feather = ensure(tape, "fcs/feather-pos-norm" + k);
   e.in.throttle_cmd = ensure(tape, "fcs/throttle-cmd-norm" + k);
   e.in.mixture_cmd = ensure(tape, "fcs/mixture-cmd-norm" + k);
   e.in.magneto_cmd = ensure(tape, "propulsion/magneto_cmd");
@@ -415,8 +463,6 @@ JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, cons
   // The atmosphere and air data (JSBSim built-ins fdmkit computes).
   e.in.pressure_psf = tape.read("atmosphere/P-psf", ef, engine_root);
   e.in.temperature_R = tape.read("atmosphere/T-R", ef, engine_root);
-  e.in.rho_slugs_ft3 = tape.read("atmosphere/rho-slugs_ft3", ef, engine_root);
-  e.in.sound_speed_fps = tape.read("atmosphere/a-fps", ef, engine_root);
   e.in.mach = tape.read("velocities/mach", ef, engine_root);
   e.in.vc_kts = tape.read("velocities/vc-kts", ef, engine_root);
 
@@ -452,21 +498,7 @@ JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, cons
   s.magnetos = tape.declare(base + "fdmkit-magnetos", 0.0);
   s.last_magneto_cmd = tape.declare(base + "fdmkit-last-magneto-cmd", tape.default_of(e.in.magneto_cmd));
 
-  // FGPropeller's.
-  JsbsimPropeller& pr = u.propeller;
-  auto& po = pr.out;
-  po.engine_rpm = tape.declare(base + "engine-rpm", 0.0);
-  po.propeller_rpm = tape.declare(base + "propeller-rpm", 0.0);
-  po.thrust_lbs = tape.declare(base + "thrust-lbs", 0.0);
-  po.advance_ratio = tape.declare(base + "advance-ratio", 0.0);
-  po.blade_angle = tape.declare(base + "blade-angle", pr.min_pitch_deg);
-  po.thrust_coefficient = tape.declare(base + "thrust-coefficient", 0.0);
-  po.helical_tip_mach = tape.declare(base + "helical-tip-Mach", 0.0);
-  po.constant_speed_mode = tape.declare(base + "constant-speed-mode", pr.constant_speed ? 1.0 : 0.0);
-  po.induced_velocity_fps = tape.declare(base + "prop-induced-velocity_fps", 0.0);
-  po.power_ftlbps = tape.declare(base + "propeller-power-ftlbps", 0.0);
-  po.torque_ftlb = tape.declare(base + "propeller-torque-ftlb", 0.0);
-  po.sense = tape.declare(base + "propeller-sense", pr.sense);
+  declare_propeller(tape, index, tf, thruster_root, u.propeller);
   return u;
 }
 
@@ -476,6 +508,13 @@ JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, cons
                                          const JsbFile* aircraft_file) {
   const JsbFile ef = file_of(engine_file), tf = file_of(thruster_file);
   return read_jsbsim_piston(engine_root, ef, thruster_root, tf, index, tape, aircraft_thruster, aircraft_file);
+}
+
+JsbsimElectricPropeller load_jsbsim_electric(const std::string& engine_path, const std::string& thruster_path,
+                                             int index, JsbsimTape& tape) {
+  const auto ed = load_jsbsim_xml(engine_path);
+  const auto td = load_jsbsim_xml(thruster_path);
+  return read_jsbsim_electric(ed->doc.document_element(), ed->file, td->doc.document_element(), td->file, index, tape);
 }
 
 JsbsimPistonPropeller load_jsbsim_piston(const std::string& engine_path, const std::string& thruster_path, int index,

@@ -1,5 +1,5 @@
 #pragma once
-// Reading a JSBSim <piston_engine> file and its <propeller> thruster file into a
+// Reading a JSBSim <piston_engine> (or <electric_engine>) file and its <propeller> thruster file into a
 // JsbsimPistonPropeller (FGPiston's and FGPropeller's constructors define every element), and
 // declaring the properties FGEngine, FGPiston and FGPropeller bind for the engine's number.
 #include <string>
@@ -31,5 +31,14 @@ JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, cons
 // Loads both files (for tests and tools): the root elements must be <piston_engine> and <propeller>.
 JsbsimPistonPropeller load_jsbsim_piston(const std::string& engine_path, const std::string& thruster_path,
                                          int index, JsbsimTape& tape);
+
+// <electric_engine> (FGElectric: <power>, watts by default) driving a <propeller>, the same way.
+JsbsimElectricPropeller read_jsbsim_electric(const pugi::xml_node& engine_root, const JsbFile& engine_file,
+                                             const pugi::xml_node& thruster_root, const JsbFile& thruster_file,
+                                             int index, JsbsimTape& tape,
+                                             const pugi::xml_node& aircraft_thruster = pugi::xml_node(),
+                                             const JsbFile* aircraft_file = nullptr);
+JsbsimElectricPropeller load_jsbsim_electric(const std::string& engine_path, const std::string& thruster_path,
+                                             int index, JsbsimTape& tape);
 
 }  // namespace fdmkit

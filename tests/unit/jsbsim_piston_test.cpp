@@ -48,8 +48,8 @@ struct Rig {
     const AtmosphereSample a = Atmosphere().at_geometric(alt_m);
     p[u.engine.in.pressure_psf] = a.pressure / kPsf;
     p[u.engine.in.temperature_R] = a.temperature * 1.8;
-    p[u.engine.in.rho_slugs_ft3] = a.density / kSlugFt3;
-    p[u.engine.in.sound_speed_fps] = a.sound_speed / 0.3048;
+    p[u.propeller.in.rho_slugs_ft3] = a.density / kSlugFt3;
+    p[u.propeller.in.sound_speed_fps] = a.sound_speed / 0.3048;
     p[u.engine.in.mach] = tas_fps * 0.3048 / a.sound_speed;
     p[u.engine.in.vc_kts] = tas_fps * 0.3048 * 3600.0 / 1852.0;
   }
@@ -146,7 +146,7 @@ TEST(JsbsimPiston, ThrustAndPowerAreTheTablesCoefficientsTimesRhoNSquaredDFourth
     r.air(0.0, 0.0);
     const double n = 40.0;  // 2400 rpm, tip Mach 0.70-0.76: below CT_MACH's and CP_MACH's 0.85
     r.at(r.u.propeller.out.propeller_rpm) = n * 60.0;
-    const double rho = r.at(r.u.engine.in.rho_slugs_ft3);
+    const double rho = r.at(r.u.propeller.in.rho_slugs_ft3);
     const auto out = r.step(c.J * n * kD, 0.01);
     EXPECT_NEAR(out.thrust_lbs, c.ct * rho * n * n * std::pow(kD, 4), 1e-9) << "J " << c.J;
     EXPECT_NEAR(r.at(r.u.propeller.out.power_ftlbps), c.cp * rho * n * n * n * std::pow(kD, 5), 1e-7) << "J " << c.J;
@@ -161,7 +161,7 @@ TEST(JsbsimPiston, TipMachCorrections) {
   r.air(0.0, 0.0);
   const double n = 50.0, J = 0.3, V = J * n * kD;
   r.at(r.u.propeller.out.propeller_rpm) = n * 60.0;
-  const double rho = r.at(r.u.engine.in.rho_slugs_ft3), a = r.at(r.u.engine.in.sound_speed_fps);
+  const double rho = r.at(r.u.propeller.in.rho_slugs_ft3), a = r.at(r.u.propeller.in.sound_speed_fps);
   const double tip = std::hypot(n * kD * M_PI, V) / a;
   ASSERT_GT(tip, 0.85);
   const double f = (tip - 0.85) / (1.05 - 0.85);
@@ -315,7 +315,7 @@ TEST(JsbsimPiston, CruiseThrustAtTheTrimmedThrottleIsJsbsims) {
   Rig r;
   const double u = csv.at("velocities/u-fps", time);
   r.air(csv.at("position/h-sl-meters", time), csv.at("velocities/vtrue-kts", time) * 1852.0 / 3600.0 / 0.3048);
-  EXPECT_NEAR(r.at(r.u.engine.in.rho_slugs_ft3), csv.at("atmosphere/rho-slugs_ft3", time), 2e-6);
+  EXPECT_NEAR(r.at(r.u.propeller.in.rho_slugs_ft3), csv.at("atmosphere/rho-slugs_ft3", time), 2e-6);
   r.auto_mixture();
   r.at(r.u.engine.in.throttle) = csv.at("fcs/throttle-pos-norm", time);
   r.at(r.u.engine.in.magneto_cmd) = 3;
@@ -412,6 +412,37 @@ const char* kPropText =
     "<?xml version=\"1.0\"?>\n<propeller name=\"p\">\n  <ixx> 1.0 </ixx>\n  <diameter unit=\"M\"> 2 </diameter>\n"
     "  <table name=\"C_THRUST\" type=\"internal\"> <tableData> 0 0.1\n 1 0.0 </tableData> </table>\n"
     "  <table name=\"C_POWER\" type=\"internal\"> <tableData> 0 0.05\n 1 0.02 </tableData> </table>\n</propeller>\n";
+
+// FGElectric: power = <power> x throttle. Static (J = 0), the steady RPM is where the propeller
+// absorbs it: C_P(0) rho n^3 D^5 = P, so n = (P / (C_P(0) rho D^5))^(1/3), and the thrust is
+// C_T(0) rho n^2 D^4 (prop_75in2f.xml: C_P(0) = 0.066, C_T(0) = 0.073; tip Mach 0.46).
+TEST(JsbsimElectric, StaticSteadyStateAbsorbsTheMotorsPower) {
+  SKIP_WITHOUT_REFERENCE();
+  const auto e = write("e_electric.xml", "<electric_engine name=\"m\">\n  <power unit=\"HP\"> 100 </power>\n</electric_engine>\n");
+  JsbsimTape tape;
+  const auto u = load_jsbsim_electric(e.string(), kProp, 0, tape);
+  std::vector<std::string> names;
+  std::vector<double> p;
+  tape.finish(names, p);
+  EXPECT_NEAR(u.engine.power_watts, 100.0 / 0.001341022, 1e-6);
+  const AtmosphereSample a = Atmosphere().at_geometric(0.0);
+  const double rho = a.density / kSlugFt3;
+  p[u.propeller.in.rho_slugs_ft3] = rho;
+  p[u.propeller.in.sound_speed_fps] = a.sound_speed / 0.3048;
+  p[u.engine.in.throttle] = 0.5;
+  const double power_ftlbs = 0.5 * (100.0 / 0.001341022) / 745.7 * 550.0;
+  const double n = std::cbrt(power_ftlbs / (0.066 * rho * std::pow(kD, 5)));
+  // From rest the motor spins the propeller up (no start-up, no fuel) to within 1 % in 30 s...
+  for (int i = 0; i < 120 * 30; ++i) jsbsim_electric_propeller_step(u, p.data(), 0.0, 1.0 / 120.0, false);
+  EXPECT_NEAR(p[u.propeller.out.propeller_rpm], n * 60.0, 0.01 * n * 60.0);
+  // ...and trimming settles it. (From rest, 0.5 s frames would not: the first frame's torque over
+  // omega < 0.01 throws the RPM far past the balance, in JSBSim's GetSteadyState too.)
+  const auto out = jsbsim_electric_propeller_step(u, p.data(), 0.0, 1.0 / 120.0, true);
+  EXPECT_NEAR(p[u.propeller.out.propeller_rpm], n * 60.0, 0.01);
+  EXPECT_NEAR(out.thrust_lbs, 0.073 * rho * n * n * std::pow(kD, 4), 1e-3);
+  EXPECT_EQ(out.fuel_flow_pps, 0.0);
+  EXPECT_NEAR(p[u.engine.out.power_hp] * 550.0, power_ftlbs, 1e-9);
+}
 
 TEST(JsbsimPiston, UnitsAndDefaults) {
   const auto e = write("e_units.xml",

@@ -1,5 +1,5 @@
 #pragma once
-// One frame of a JSBSim piston engine and its propeller (FGPiston::Calculate, then
+// One frame of a JSBSim piston engine (or electric motor) and its propeller (FGPiston::Calculate, then
 // FGPropeller::Calculate with the engine's power), explicit and dt-based as JSBSim runs its
 // engines once per frame. No allocation, no string look-up.
 #include "fdmkit/model/jsbsim_piston.hpp"
@@ -22,5 +22,9 @@ struct JsbsimThrusterOutput {
 JsbsimThrusterOutput jsbsim_piston_propeller_step(const JsbsimPistonPropeller& unit, double* props,
                                                   double inflow_fps, bool fuel_available, double dt_s,
                                                   bool trimming);
+
+// The same for an electric motor (FGElectric::Calculate): its power is <power> times the throttle.
+JsbsimThrusterOutput jsbsim_electric_propeller_step(const JsbsimElectricPropeller& unit, double* props,
+                                                    double inflow_fps, double dt_s, bool trimming);
 
 }  // namespace fdmkit

@@ -1,6 +1,6 @@
 #pragma once
-// A JSBSim piston engine (<piston_engine>, FGPiston) driving a propeller (<propeller>,
-// FGPropeller), as one unit over the aircraft's property array. Parameters are kept in JSBSim's
+// A JSBSim piston engine (<piston_engine>, FGPiston) or electric motor (<electric_engine>,
+// FGElectric) driving a propeller (<propeller>, FGPropeller), as one unit over the aircraft's property array. Parameters are kept in JSBSim's
 // own units (inHg, in^3, hp, rpm, ft, slug ft^2: the formulas of FGPiston and FGPropeller are
 // written in them), and the engine's state lives in property slots (JSBSim's names where it binds
 // one, propulsion/engine[i]/fdmkit-... for the few it keeps private), so a held property array
@@ -86,10 +86,10 @@ struct JsbsimPiston {
   // Slots read: commands (FGFCS's per-engine positions, FGPropulsion's global commands) and the
   // atmosphere and air data built-ins.
   struct Reads {
-    int throttle = -1, mixture = -1, advance = -1, feather = -1;
+    int throttle = -1, mixture = -1;
     int magneto_cmd = -1, starter_cmd = -1, set_running_all = -1;
     int throttle_cmd = -1, mixture_cmd = -1;  // propulsion/set-running sets them to 1 (FGPropulsion)
-    int pressure_psf = -1, temperature_R = -1, rho_slugs_ft3 = -1, sound_speed_fps = -1, mach = -1, vc_kts = -1;
+    int pressure_psf = -1, temperature_R = -1, mach = -1, vc_kts = -1;
   } in;
   // Slots written (JSBSim's property names under propulsion/engine[i]/). Those FGPiston ties to
   // its parameters (volumetric-efficiency, starter-norm, friction-hp, cooling-factor,
@@ -127,6 +127,11 @@ struct JsbsimPropeller {
   JsbsimCurve ct_mach, cp_mach;      // helical tip Mach; empty: none
   bool fixed_pitch() const { return max_pitch_deg == min_pitch_deg; }
 
+  // Slots read: the air, and the governor's and feathering commands (FGFCS's per-engine positions).
+  struct Reads {
+    int rho_slugs_ft3 = -1, sound_speed_fps = -1, advance = -1, feather = -1;
+  } in;
+
   struct Writes {
     int engine_rpm = -1, propeller_rpm = -1, thrust_lbs = -1, advance_ratio = -1, blade_angle = -1,
         thrust_coefficient = -1, helical_tip_mach = -1, constant_speed_mode = -1, induced_velocity_fps = -1,
@@ -138,6 +143,19 @@ struct JsbsimPistonPropeller {
   JsbsimPiston engine;
   JsbsimPropeller propeller;
   int index = 0;  // the engine's number in <propulsion>
+};
+
+// <electric_engine> (FGElectric): power = <power> times the throttle, no fuel, always turning.
+struct JsbsimElectric {
+  double power_watts = 745.7;
+  struct Reads { int throttle = -1; } in;
+  struct Writes { int power_hp = -1; } out;
+};
+
+struct JsbsimElectricPropeller {
+  JsbsimElectric engine;
+  JsbsimPropeller propeller;
+  int index = 0;
 };
 
 }  // namespace fdmkit
