@@ -16,6 +16,7 @@
 #include "fdmkit/env/atmosphere.hpp"
 #include "fdmkit/io/error.hpp"
 #include "../src/io/jsbsim_piston.hpp"
+#include "../src/io/jsbsim_xml.hpp"
 
 namespace fdmkit {
 namespace {
@@ -442,6 +443,64 @@ TEST(JsbsimElectric, StaticSteadyStateAbsorbsTheMotorsPower) {
   EXPECT_NEAR(out.thrust_lbs, 0.073 * rho * n * n * std::pow(kD, 4), 1e-3);
   EXPECT_EQ(out.fuel_flow_pps, 0.0);
   EXPECT_NEAR(p[u.engine.out.power_hp] * 550.0, power_ftlbs, 1e-9);
+}
+
+// The c172x's <thruster> carries <sense>-1 and <p_factor>10 (JSBSim reads them there): the
+// torque on the airframe is then +P / omega.
+TEST(JsbsimPiston, SenseAndPFactorComeFromTheAircraftsThruster) {
+  SKIP_WITHOUT_REFERENCE();
+  const auto ac = load_jsbsim_xml(kRoot + "/root/aircraft/c172x/c172x.xml");
+  const pugi::xml_node thruster = ac->doc.child("fdm_config").child("propulsion").child("engine").child("thruster");
+  ASSERT_TRUE(thruster);
+  const auto ed = load_jsbsim_xml(kEngine);
+  const auto td = load_jsbsim_xml(kProp);
+  JsbsimTape tape;
+  const auto u = read_jsbsim_piston(ed->doc.document_element(), kEngine, td->doc.document_element(), kProp, 0, tape,
+                                    thruster, &ac->file);
+  EXPECT_EQ(u.propeller.sense, -1.0);
+  EXPECT_EQ(u.propeller.p_factor, 10.0);
+  std::vector<std::string> names;
+  std::vector<double> p;
+  tape.finish(names, p);
+  const AtmosphereSample a = Atmosphere().at_geometric(0.0);
+  p[u.engine.in.pressure_psf] = a.pressure / kPsf;
+  p[u.engine.in.temperature_R] = a.temperature * 1.8;
+  p[u.propeller.in.rho_slugs_ft3] = a.density / kSlugFt3;
+  p[u.propeller.in.sound_speed_fps] = a.sound_speed / 0.3048;
+  p[u.engine.in.mixture] = p[u.engine.in.pressure_psf] / 2117.0;
+  p[u.engine.in.throttle] = 0.8;
+  p[u.engine.out.set_running] = 1.0;
+  const auto out = jsbsim_piston_propeller_step(u, p.data(), 100.0, true, 1.0 / 120.0, true);
+  const double omega = p[u.propeller.out.propeller_rpm] / 60.0 * 2.0 * M_PI;
+  EXPECT_GT(out.torque_lbsft, 0.0);
+  EXPECT_NEAR(out.torque_lbsft, p[u.engine.out.power_hp] * 550.0 / omega, 1e-9 * out.torque_lbsft);
+}
+
+// A constant-speed propeller: the governor moves the blade until the RPM is
+// minrpm + (maxrpm - minrpm) x advance (FGPropeller::GetPowerRequired), inside the pitch limits.
+TEST(JsbsimPiston, ConstantSpeedPropellerHoldsTheGovernedRpm) {
+  SKIP_WITHOUT_REFERENCE();
+  // Coefficients linear in J and blade angle, so the balance lies inside the table.
+  const auto prop = write("p_cs.xml",
+      "<propeller name=\"cs\">\n  <ixx> 2 </ixx>\n  <diameter unit=\"IN\"> 76 </diameter>\n"
+      "  <minpitch> 10 </minpitch>\n  <maxpitch> 40 </maxpitch>\n  <minrpm> 1800 </minrpm>\n  <maxrpm> 2600 </maxrpm>\n"
+      "  <table name=\"C_THRUST\"> <tableData>\n      10     40\n  0.0  0.06   0.12\n  2.0  -0.06  0.04\n  </tableData> </table>\n"
+      "  <table name=\"C_POWER\"> <tableData>\n      10     40\n  0.0  0.02   0.14\n  2.0  0.01   0.10\n  </tableData> </table>\n"
+      "</propeller>\n");
+  for (double advance : {0.25, 1.0}) {
+    Rig r(kEngine, prop.string());
+    EXPECT_TRUE(r.u.propeller.constant_speed);
+    r.air(1000.0, 150.0);
+    r.auto_mixture();
+    r.at(r.u.engine.in.throttle) = 1.0;
+    r.at(r.u.propeller.in.advance) = advance;
+    r.at(r.u.engine.out.set_running) = 1.0;
+    for (int i = 0; i < 120 * 60; ++i) r.step(150.0, 1.0 / 120.0);
+    const double pitch = r.at(r.u.propeller.out.blade_angle);
+    EXPECT_GT(pitch, 10.0);
+    EXPECT_LT(pitch, 40.0);
+    EXPECT_NEAR(r.at(r.u.propeller.out.propeller_rpm), 1800.0 + 800.0 * advance, 1.0) << "advance " << advance;
+  }
 }
 
 TEST(JsbsimPiston, UnitsAndDefaults) {
