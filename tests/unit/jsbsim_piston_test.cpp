@@ -331,6 +331,26 @@ TEST(JsbsimPiston, CruiseThrustAtTheTrimmedThrottleIsJsbsims) {
   EXPECT_NEAR(out.thrust_lbs, drag_x, 0.01 * jsbsim);  // steady flight: thrust = drag + W sin(theta)
 }
 
+// The script trims at 1 s with the engine still cranking (starter and magnetos on at 0.01 s):
+// JSBSim's steady state fires it and settles it, to the same thrust.
+TEST(JsbsimPiston, TrimmingACrankingEngineSettlesItRunning) {
+  SKIP_WITHOUT_REFERENCE();
+  const Csv csv(kRoot + "/out/c172_cruise_8K.csv");
+  const double time = 5.0;
+  Rig r;
+  r.air(csv.at("position/h-sl-meters", time), csv.at("velocities/vtrue-kts", time) * 1852.0 / 3600.0 / 0.3048);
+  r.auto_mixture();
+  r.at(r.u.engine.in.throttle) = csv.at("fcs/throttle-pos-norm", time);
+  r.at(r.u.engine.in.magneto_cmd) = 3;
+  r.at(r.u.engine.in.starter_cmd) = 1;
+  const double u = csv.at("velocities/u-fps", time);
+  for (int i = 0; i < 118; ++i) r.step(u, 1.0 / 120.0);  // cranking from 0.01 s to the trim
+  EXPECT_EQ(r.at(r.u.engine.state.running), 0.0);
+  const auto out = r.step(u, 1.0 / 120.0, true);
+  EXPECT_GT(r.at(r.u.engine.state.running), 0.0);
+  EXPECT_NEAR(out.thrust_lbs, csv.at("forces/fbx-prop-lbs", time), 0.01 * out.thrust_lbs);
+}
+
 TEST(JsbsimPiston, SetRunningStartsAtTwiceIdleAndStarvingStopsIt) {
   SKIP_WITHOUT_REFERENCE();
   Rig r;
