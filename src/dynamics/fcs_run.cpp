@@ -62,10 +62,14 @@ bool evaluate(const FcsComponent& c, int index, const double* s) {
 }
 
 // <delay>: the value written delay_frames frames ago (a ring buffer and its index at the end).
-double delay(const FcsComponent& c, double* st, double output) {
+double delay(const FcsComponent& c, double* st, double output, bool trimming) {
   const int n = c.delay_frames;
   double* ring = st + c.state_count - (n + 1);
   double& index = ring[n];
+  if (trimming) {  // FGFCSComponent::Delay: the whole history takes the value, no latency
+    std::fill(ring, ring + n, output);
+    return output;
+  }
   auto i = static_cast<int>(index);
   ring[i] = output;
   i = (i == n - 1) ? 0 : i + 1;
@@ -91,10 +95,33 @@ void set_output(const FcsComponent& c, double* s, double out) {
   for (int o : c.extra_outputs) s[o] = out;
 }
 
-double filter(const FcsComponent& c, const FcsSystem& fcs, const double* s, double* st, double dt) {
+// A filter's steady output for a constant input: its gain at s = 0 (JSBSim's trim runs frame
+// after frame until the state settles, which is this limit). NaN when it has none (a pole at 0).
+double filter_dc_gain(const FcsComponent& c, const double* s) {
+  auto C = [&](int i) { return val(s, c.c[static_cast<std::size_t>(i)], 0.0); };
+  switch (c.kind) {
+    case FcsKind::Lag: return 1.0;
+    case FcsKind::Washout: return 0.0;
+    case FcsKind::LeadLag: return C(3) != 0.0 ? C(1) / C(3) : NAN;
+    case FcsKind::SecondOrder: return C(5) != 0.0 ? C(2) / C(5) : NAN;
+    default: return NAN;
+  }
+}
+
+double filter(const FcsComponent& c, const FcsSystem& fcs, const double* s, double* st, double dt, bool trimming) {
   // st: [0] initialised, [1] in(k-1), [2] in(k-2), [3] out(k-1), [4] out(k-2).
   double out;
   double input = first_input(s, c);
+  const double dc = trimming ? filter_dc_gain(c, s) : NAN;
+  if (trimming && std::isfinite(dc)) {
+    // Settled: the history is the constant input and its steady output, so the run continues
+    // from the trim without a transient.
+    out = dc * input;
+    st[0] = 1.0;
+    st[1] = st[2] = input;
+    st[3] = st[4] = out;
+    return out;
+  }
   if (st[0] == 0.0) {
     // JSBSim's first frame: the output and the history take the filter's input member, zero
     // after a reset (FGFilter::Run with Initialize set).
@@ -124,9 +151,17 @@ double filter(const FcsComponent& c, const FcsSystem& fcs, const double* s, doub
   return out;
 }
 
-double pid(const FcsComponent& c, const double* s, double* st, double dt) {
+double pid(const FcsComponent& c, const double* s, double* st, double dt, bool trimming) {
   // st: [0] integral, [1] input one frame back, [2] two frames back.
   const double input = first_input(s, c);
+  if (trimming) {
+    // fdmkit holds the integral during a trim (JSBSim keeps integrating over the trim's frames);
+    // the input history is the current input, so no derivative kick follows the trim.
+    const double kp = val(s, c.kp, 0.0), kd = val(s, c.kd, 0.0);
+    const double dval = c.pvdot >= 0 ? s[c.pvdot] : 0.0;
+    st[1] = st[2] = input;
+    return c.pid_standard ? kp * (input + st[0] + kd * dval) : kp * input + st[0] + kd * dval;
+  }
   const double dval = c.pvdot >= 0 ? s[c.pvdot] : (input - st[1]) / dt;
   const double test = val(s, c.trigger, 0.0);
   double delta = 0.0;
@@ -148,14 +183,16 @@ double pid(const FcsComponent& c, const double* s, double* st, double dt) {
   return out;
 }
 
-double actuator(const FcsComponent& c, const FcsSystem& fcs, double* s, double* st, double dt) {
+double actuator(const FcsComponent& c, const FcsSystem& fcs, double* s, double* st, double dt, bool trimming) {
   // st: [0] initialised, [1] previous output, [2] lag input, [3] lag output, [4] rate-limited
   // output, [5] hysteresis output (FGActuator::Run).
   double input = first_input(s, c);
   if (flag(s, c.fail_zero)) input = 0.0;
   if (flag(s, c.fail_hardover)) input = input < 0.0 ? val(s, c.clip_min, 0.0) : val(s, c.clip_max, 0.0);
   double out = input;
-  const bool initialized = st[0] != 0.0;
+  // In a trim JSBSim's actuator starts over every frame (initialized = 0): lag, rate limit and
+  // hysteresis pass their input through.
+  const bool initialized = st[0] != 0.0 && !trimming;
   if (flag(s, c.fail_stuck)) {
     out = st[1];
   } else {
@@ -198,7 +235,7 @@ double actuator(const FcsComponent& c, const FcsSystem& fcs, double* s, double* 
       st[5] = out;
     }
     out += c.bias;
-    if (c.delay_frames > 0) out = delay(c, st, out);
+    if (c.delay_frames > 0) out = delay(c, st, out, trimming);
   }
   st[1] = out;
   st[0] = 1.0;
@@ -216,14 +253,14 @@ double actuator(const FcsComponent& c, const FcsSystem& fcs, double* s, double* 
 
 // The sensor chain of FGSensor::ProcessSensorSignal, after the kind-specific input.
 double sensor(const FcsComponent& c, const FcsSystem& fcs, double* s, double* st, double dt, double input,
-              std::uint64_t step, int index) {
+              std::uint64_t step, int index, bool trimming) {
   // st: [0] lag input back, [1] lag output back, [2] drift.
   if (flag(s, c.fail_stuck)) return c.output >= 0 ? s[c.output] : 0.0;
   double out = input;
   if (c.sensor_lag != 0.0) {
     double ca = c.coef[0], cb = c.coef[1];
     if (dt != c.prepared_dt) lag_coefficients(c.sensor_lag, dt, ca, cb);
-    out = ca * (out + st[0]) + st[1] * cb;
+    if (!trimming) out = ca * (out + st[0]) + st[1] * cb;  // settled in a trim: the input
     st[1] = out;
     st[0] = input;
   }
@@ -234,12 +271,12 @@ double sensor(const FcsComponent& c, const FcsSystem& fcs, double* s, double* st
     else out += c.noise * r;
   }
   if (c.drift_rate != 0.0) {
-    st[2] += c.drift_rate * dt;
+    if (!trimming) st[2] += c.drift_rate * dt;
     out += st[2];
   }
   if (c.gain_value != 0.0) out *= c.gain_value;
   out += c.bias;
-  if (c.delay_frames > 0) out = delay(c, st, out);
+  if (c.delay_frames > 0) out = delay(c, st, out, trimming);
   if (flag(s, c.fail_low)) out = -HUGE_VAL;
   if (flag(s, c.fail_high)) out = HUGE_VAL;
   if (c.bits != 0) {
@@ -252,7 +289,7 @@ double sensor(const FcsComponent& c, const FcsSystem& fcs, double* s, double* st
   return clip(c, s, out);
 }
 
-double kinematic(const FcsComponent& c, const double* s, double dt) {
+double kinematic(const FcsComponent& c, const double* s, double dt, bool trimming) {
   // FGKinemat::Run: the output moves through the detents, each segment at its own rate, for dt.
   const auto& det = c.detents;
   const auto& times = c.transition_times_s;
@@ -260,6 +297,7 @@ double kinematic(const FcsComponent& c, const double* s, double dt) {
   if (c.kinematic_scale) input *= det.back();
   double out = c.output >= 0 ? s[c.output] : 0.0;
   input = std::clamp(input, det.front(), det.back());
+  if (trimming) return input;  // FGKinemat: in a trim the output is reached in one frame
   double left = dt;
   const std::size_t n = det.size();
   while (left > 0.0 && std::abs(input - out) > 1e-12 * std::max(1.0, std::abs(input))) {
@@ -340,7 +378,7 @@ double accelerometer_input(const FcsComponent& c, const double* s) {
 }
 
 double run_component(const FcsSystem& fcs, const FcsComponent& c, int index, double* s, double* states,
-                     double dt, std::uint64_t step) {
+                     double dt, std::uint64_t step, bool trimming) {
   double* st = c.state >= 0 ? states + c.state : nullptr;
   double out = 0.0;
   switch (c.kind) {
@@ -370,16 +408,16 @@ double run_component(const FcsSystem& fcs, const FcsComponent& c, int index, dou
           break;
         }
       if (!pass) out = in(s, c.default_value);
-      if (c.delay_frames > 0) out = delay(c, st, out);
+      if (c.delay_frames > 0) out = delay(c, st, out, trimming);
       break;
     }
     case FcsKind::Pid:
-    case FcsKind::Integrator: out = pid(c, s, st, dt); break;
+    case FcsKind::Integrator: out = pid(c, s, st, dt, trimming); break;
     case FcsKind::Lag:
     case FcsKind::LeadLag:
     case FcsKind::Washout:
-    case FcsKind::SecondOrder: out = filter(c, fcs, s, st, dt); break;
-    case FcsKind::Kinematic: out = kinematic(c, s, dt); break;
+    case FcsKind::SecondOrder: out = filter(c, fcs, s, st, dt, trimming); break;
+    case FcsKind::Kinematic: out = kinematic(c, s, dt, trimming); break;
     case FcsKind::Deadband: {
       const double x = first_input(s, c), h = 0.5 * val(s, c.width, 0.0);
       out = x < -h ? (x + h) * c.gain_value : x > h ? (x - h) * c.gain_value : 0.0;
@@ -391,23 +429,23 @@ double run_component(const FcsSystem& fcs, const FcsComponent& c, int index, dou
       if (!c.inputs.empty()) out *= first_input(s, c);
       break;
     case FcsKind::Actuator:
-      set_output(c, s, actuator(c, fcs, s, st, dt));  // clipped inside (its saturation flag)
+      set_output(c, s, actuator(c, fcs, s, st, dt, trimming));  // clipped inside (its saturation flag)
       return 0.0;
     case FcsKind::Sensor:
-      set_output(c, s, sensor(c, fcs, s, st, dt, first_input(s, c), step, index));
+      set_output(c, s, sensor(c, fcs, s, st, dt, first_input(s, c), step, index, trimming));
       return 0.0;
     case FcsKind::Accelerometer:
-      set_output(c, s, sensor(c, fcs, s, st, dt, accelerometer_input(c, s), step, index));
+      set_output(c, s, sensor(c, fcs, s, st, dt, accelerometer_input(c, s), step, index, trimming));
       return 0.0;
     case FcsKind::Gyro:
       set_output(c, s, sensor(c, fcs, s, st, dt,
                               dot3(c.axis, val(s, c.rates[0], 0.0), val(s, c.rates[1], 0.0), val(s, c.rates[2], 0.0)),
-                              step, index));
+                              step, index, trimming));
       return 0.0;
     case FcsKind::Magnetometer:
       set_output(c, s, sensor(c, fcs, s, st, dt,
                               dot3(c.axis, val(s, c.field[0], 0.0), val(s, c.field[1], 0.0), val(s, c.field[2], 0.0)),
-                              step, index));
+                              step, index, trimming));
       return 0.0;
     case FcsKind::Angle: {
       // The signed shortest angle from source to target (FGAngles::Run: acos of the dot product,
@@ -529,10 +567,10 @@ void fcs_reset(const FcsSystem& fcs, double* s, double* states) {
   std::copy(fcs.state_defaults.begin(), fcs.state_defaults.end(), states);
 }
 
-void fcs_run(const FcsSystem& fcs, double* s, double* states, double dt, std::uint64_t step_index) {
+void fcs_run(const FcsSystem& fcs, double* s, double* states, double dt, std::uint64_t step_index, bool trimming) {
   const int n = static_cast<int>(fcs.components.size());
   if (fcs.channels.empty()) {
-    for (int i = 0; i < n; ++i) run_component(fcs, fcs.components[static_cast<std::size_t>(i)], i, s, states, dt, step_index);
+    for (int i = 0; i < n; ++i) run_component(fcs, fcs.components[static_cast<std::size_t>(i)], i, s, states, dt, step_index, trimming);
     return;
   }
   for (const FcsChannel& ch : fcs.channels) {
@@ -543,10 +581,11 @@ void fcs_run(const FcsSystem& fcs, double* s, double* states, double dt, std::ui
     double& counter = states[ch.counter_state];
     if (counter >= rate) counter = 0.0;
     counter += 1.0;
-    if (counter < rate) continue;
+    // In a trim every channel runs each frame (FGFCSChannel::Execute).
+    if (counter < rate && !trimming) continue;
     const double h = dt * rate;
     for (int i = ch.first; i < ch.first + ch.count; ++i)
-      run_component(fcs, fcs.components[static_cast<std::size_t>(i)], i, s, states, h, step_index);
+      run_component(fcs, fcs.components[static_cast<std::size_t>(i)], i, s, states, h, step_index, trimming);
   }
 }
 

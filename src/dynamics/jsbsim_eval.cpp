@@ -280,7 +280,7 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
 }
 
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
-                   Workspace& ws, State& x, bool redo_frame) {
+                   Workspace& ws, State& x, bool redo_frame, bool trimming) {
   const JsbsimModel& jm = *model.jsbsim;
   Evaluation& ev = ws.scratch;
   evaluate(model, env, x, u, t, ws, ev);
@@ -299,7 +299,7 @@ void jsbsim_sample(const AircraftModel& model, const Environment& env, const Con
       if (redo_frame) std::copy(before, before + fcs.state_count, states);
       else std::copy(states, states + fcs.state_count, before);
     }
-    fcs_run(fcs, v, states, fcs.prepared_dt, step);
+    fcs_run(fcs, v, states, fcs.prepared_dt, step, trimming);
   }
 }
 

@@ -266,7 +266,7 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
                           " not followed: fdmkit integrates every state with one method (rk4 unless --integrator says otherwise) at the script's dt");
       return JsbTarget::Ignored;
     }
-    if (name == "simulation/do_simple_trim") jsb_fail(f, at, "simulation/do_simple_trim is not supported yet");
+    if (name == "simulation/do_simple_trim") return JsbTarget::Trim;
     return JsbTarget::Property;
   };
   for (const auto& [name, value] : lo.declare) target_of(jsbsim_normalise(name), run);
@@ -283,6 +283,13 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
     for (RawSet& rs : re.sets) {
       rs.set.name = rs.name;
       rs.set.target = target_of(rs.name, rs.node);
+      if (rs.set.target == JsbTarget::Trim) {
+        const double mode = rs.set.value;
+        if (!(mode >= 0.0 && mode <= 6.0) || mode != std::floor(mode))
+          jsb_fail(f, rs.node, "simulation/do_simple_trim takes a trim mode 0 to 6 (JSBSim: \"Illegal trimming mode!\"), got " + std::string(rs.node.attribute("value").value()));
+        if (rs.set.type != JsbSetType::Value || rs.set.action != JsbAction::Step)
+          jsb_fail(f, rs.node, "simulation/do_simple_trim is set with FG_VALUE and FG_STEP only (the mode is a number, not a transition)");
+      }
       if (rs.set.target == JsbTarget::Property) {
         rs.set.slot = jm.slot_of(rs.name);
         if (rs.set.slot < 0) jsb_fail(f, rs.node, "no property '" + rs.name + "' in aircraft '" + aircraft + "' (JSBSim stops here too)");

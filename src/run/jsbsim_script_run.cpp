@@ -2,7 +2,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
+
+#include <fmt/format.h>
+
+#include "fdmkit/analysis/jsbsim_trim.hpp"
+#include "fdmkit/base/error.hpp"
 
 #include "fdmkit/sim/csv_recorder.hpp"
 #include "fdmkit/run/jsbsim_script_run.hpp"
@@ -36,7 +42,12 @@ struct EventState {
 
 class ScriptRunner {
  public:
-  ScriptRunner(const JsbsimScript& s, bool quiet) : s_(s), quiet_(quiet), state_(s.events.size()) {
+  // props: the held property array now (a trim replaces the state it lives in); trim: JSBSim's
+  // do_simple_trim, run at once when an event sets it, as FGFDMExec::DoTrim is on the set.
+  using Props = std::function<double*()>;
+  using Trim = std::function<void(const JsbEvent&, int mode, double t)>;
+  ScriptRunner(const JsbsimScript& s, bool quiet, Props props, Trim trim)
+      : s_(s), quiet_(quiet), props_(std::move(props)), trim_(std::move(trim)), state_(s.events.size()) {
     for (std::size_t i = 0; i < s.events.size(); ++i) {
       const std::size_t n = s.events[i].sets.size();
       state_[i].original.assign(n, 0.0);
@@ -47,8 +58,9 @@ class ScriptRunner {
   bool terminate() const { return terminate_; }
 
   // Returns whether any property changed (the flight-control functions then run again).
-  bool run(double t, double* v) {
+  bool run(double t) {
     bool changed = false;
+    double* v = props_();
     for (std::size_t i = 0; i < s_.events.size(); ++i) {
       const JsbEvent& e = s_.events[i];
       EventState& es = state_[i];
@@ -91,6 +103,11 @@ class ScriptRunner {
             break;
           case JsbTarget::Terminate: terminate_ = terminate_ || value != 0.0; break;
           case JsbTarget::Ignored: break;
+          case JsbTarget::Trim:
+            trim_(e, static_cast<int>(value), t);
+            v = props_();
+            changed = true;
+            break;
         }
       }
       if (e.notify && !es.notified) {
@@ -109,6 +126,8 @@ class ScriptRunner {
  private:
   const JsbsimScript& s_;
   bool quiet_;
+  Props props_;
+  Trim trim_;
   std::vector<EventState> state_;
   bool terminate_ = false;
 };
@@ -131,13 +150,28 @@ RunSummary run_jsbsim_script(const JsbsimScript& script, const JsbsimRunOptions&
     recorder.emplace(out, sc.source_file, sim, sc.sensors);
     r.csv_path = out.file;
   }
-  ScriptRunner runner(script, options.quiet);
+  // The trim of do_simple_trim: at the script's initial condition (FGTrim trims at the
+  // FGInitialCondition, whatever the time), from the held properties and FCS memory; a failed trim
+  // stops the run (JSBSim throws TrimFailureException and exits).
+  auto trim = [&](const JsbEvent& e, int mode, double t) {
+    const JsbsimTrimPoint point = jsbsim_trim_point(sc.initial);
+    const JsbsimTrimResult tr = jsbsim_trim(model, sim.environment(), sim.controls(), sim.state(), t, point, mode);
+    if (!tr.converged)
+      throw RunError(fmt::format("{}:{}: event '{}': simulation/do_simple_trim = {} at t = {:g} s: {}", script.file,
+                                 e.line, e.name, mode, t, tr.reason));
+    sim.set_state(tr.state);
+    if (!options.quiet && mode != 4 && mode != 6) {
+      std::printf("\n  Trim (mode %d, %s) at %g s: %d iterations\n", mode, jsbsim_trim_mode_name(mode), t, tr.iterations);
+      for (const std::string& u : tr.unknowns) std::printf("    %s\n", u.c_str());
+    }
+  };
+  ScriptRunner runner(script, options.quiet,
+                      [&] { return sim.discrete_values().data() + model.layout.jsbsim_properties; }, trim);
   const auto n_steps = static_cast<std::int64_t>(std::llround(sc.duration / sc.dt));
   // JSBSim's frame: the script's events at the frame's time, then the flight-control system, then
   // the dynamics; its output at the frame's time carries the events' settings.
   auto events = [&] {
-    double* v = sim.discrete_values().data() + model.layout.jsbsim_properties;
-    if (runner.run(sim.time(), v)) sim.refresh_discrete();
+    if (runner.run(sim.time())) sim.refresh_discrete();
   };
   events();
   if (recorder) recorder->record(sim);

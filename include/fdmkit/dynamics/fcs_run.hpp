@@ -19,7 +19,13 @@ void fcs_reset(const FcsSystem& fcs, double* s, double* states);
 
 // One frame. dt is the simulation step (a channel with exec_rate n runs with n dt); a dt other
 // than the prepared one is handled (coefficients recomputed), only slower.
-void fcs_run(const FcsSystem& fcs, double* s, double* states, double dt, std::uint64_t step_index);
+// trimming: JSBSim's trim status (FGFDMExec::GetTrimStatus), settled in one frame: actuators pass
+// their input through (no lag, rate limit or hysteresis), kinematics reach their input, filters
+// and sensor lags give their steady output (DC gain times the input) and take it as their memory,
+// delays fill their history, integrators and PIDs hold their integral, drift stops, every
+// channel runs whatever its exec rate.
+void fcs_run(const FcsSystem& fcs, double* s, double* states, double dt, std::uint64_t step_index,
+             bool trimming = false);
 
 // The discrete coefficients (exposed for tests): Tustin's substitution s = 2/dt (z-1)/(z+1) of
 // each filter, as JSBSim computes them (FGFilter::CalculateDynamicFilters).

@@ -29,7 +29,8 @@ struct JsbCondition {
 
 enum class JsbAction { Step, Ramp, Exp };
 enum class JsbSetType { Value, Delta, Bool };
-enum class JsbTarget { Property, Terminate, Ignored };
+// Trim: simulation/do_simple_trim, the run trims (analysis/jsbsim_trim.hpp) with the set's value as the mode.
+enum class JsbTarget { Property, Terminate, Ignored, Trim };
 
 struct JsbSet {
   JsbTarget target = JsbTarget::Property;
