@@ -126,7 +126,8 @@ class Problem {
   Problem(const AircraftModel& model, const Environment& env, const Controls& u, const State& x, double t,
           const JsbsimTrimPoint& p, int mode)
       : model_(model), jm_(*model.jsbsim), env_(env), u_(u), base_(x), t_(t), p_(p), mode_(mode),
-        axes_(axes_of(mode)), slots_(slots_of(jm_)), ws_(model) {
+        axes_(axes_of(mode)), slots_(slots_of(jm_)), ws_(model), ground_theta_start_(p.theta_rad),
+        ground_phi_start_(p.phi_rad) {
     // The values of every variable; the unknowns' are overwritten by the solver.
     const double* v = jsbsim_properties(model, x);
     values_ = {p.alpha_rad, p.beta_rad, p.phi_rad, p.theta_rad, p.position.alt,
@@ -151,18 +152,41 @@ class Problem {
     switch (v) {
       case Var::Alpha: lo = -5.0 * kDeg; hi = 20.0 * kDeg; break;
       case Var::Beta: lo = -30.0 * kDeg; hi = 30.0 * kDeg; break;
-      case Var::Phi: lo = p_.phi_rad - 30.0 * kDeg; hi = p_.phi_rad + 30.0 * kDeg; break;
-      case Var::Theta: lo = p_.theta_rad - 5.0 * kDeg; hi = p_.theta_rad + 5.0 * kDeg; break;
+      case Var::Phi: lo = ground_phi_start_ - 30.0 * kDeg; hi = ground_phi_start_ + 30.0 * kDeg; break;
+      case Var::Theta: lo = ground_theta_start_ - 5.0 * kDeg; hi = ground_theta_start_ + 5.0 * kDeg; break;
       case Var::Alt: lo = ground_alt_start_ - 30.0 * kFt; hi = ground_alt_start_ + 30.0 * kFt; break;
       case Var::Throttle: lo = 0.0; hi = 1.0; break;
       case Var::Pitch: case Var::Aileron: case Var::Rudder: lo = -1.0; hi = 1.0; break;
     }
   }
 
-  // The ground trim's start (FGTrim::trimOnGround's first stage): the CG height at which the
-  // lowest contact point touches, less the static compression of the springs under the weight.
+  // The ground trim's start, FGTrim::trimOnGround's result in one step: the attitude that puts
+  // the legs' contact points (those within 0.5 m of the lowest, below the CG) on one level plane,
+  // fitted by least squares (three points: exactly), and the CG height at which they touch less
+  // the static compression of the springs under the weight. Fewer than three legs not in a line:
+  // the point's attitude. The limits then centre on it (theta +-5 deg, phi +-30 deg), as
+  // FGTrim::DoTrim narrows them after trimOnGround.
   void start_on_ground() {
-    const Mat3 R_NB = quat_from_euler({p_.phi_rad, p_.theta_rad, p_.psi_rad}).toRotationMatrix();
+    double phi = p_.phi_rad, theta = p_.theta_rad;
+    double deepest = -1e30;
+    for (const GearContact& g : model_.gear) deepest = std::max(deepest, (g.position_B - model_.mass.cg_B).z());
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    int legs = 0;
+    for (const GearContact& g : model_.gear) {
+      const Vec3 r = g.position_B - model_.mass.cg_B;
+      if (r.z() < deepest - 0.5) continue;
+      const Eigen::Vector3d row(r.x(), r.y(), 1.0);
+      A += row * row.transpose();
+      b += row * r.z();
+      ++legs;
+    }
+    if (legs >= 3 && std::abs(A.determinant()) > 1e-9 * std::pow(A.trace(), 3)) {
+      const Eigen::Vector3d plane = A.ldlt().solve(b);  // z = a x + b y + c
+      phi = std::atan(-plane.y());
+      theta = std::atan(std::cos(phi) * plane.x());
+    }
+    const Mat3 R_NB = quat_from_euler({phi, theta, p_.psi_rad}).toRotationMatrix();
     double lowest = -1e30, springs = 0.0;
     for (const GearContact& g : model_.gear) {
       lowest = std::max(lowest, (R_NB * (g.position_B - model_.mass.cg_B)).z());
@@ -171,7 +195,11 @@ class Problem {
     double h = env_.ground_alt_msl + (model_.gear.empty() ? 0.0 : lowest);
     if (springs > 0.0) h -= model_.mass.mass * gravity_ / springs;
     ground_alt_start_ = h;
+    ground_theta_start_ = theta;
+    ground_phi_start_ = phi;
     values_[static_cast<int>(Var::Alt)] = h;
+    values_[static_cast<int>(Var::Theta)] = theta;
+    values_[static_cast<int>(Var::Phi)] = phi;
   }
 
   // The state of the variables: the continuous state at the point, the commands in the property
@@ -261,6 +289,7 @@ class Problem {
   mutable Workspace ws_;
   std::array<double, kVarCount> values_{};
   double gravity_ = kG0;
+  double ground_theta_start_ = 0.0, ground_phi_start_ = 0.0;  // the centres of their limits
   double ground_alt_start_ = 0.0;
   Vec3 wind_N_ = Vec3::Zero();
 };

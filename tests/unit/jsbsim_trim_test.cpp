@@ -246,22 +246,27 @@ TEST(JsbsimTrim, FullTrimAlsoZeroesTheLateralAxes) {
 TEST(JsbsimTrim, LevelTurnHasTheLoadFactorAndTurnRateOfItsBank) {
   Fixture f;
   const double phi = 30.0 * kDeg;
-  const JsbsimTrimResult r = jsbsim_trim(*f.model, f.env, Controls{}, f.x, 0.0, cruise(phi), 5);
+  Fixture g;
+  const JsbsimTrimResult r = jsbsim_trim(*g.model, g.env, Controls{}, g.x, 0.0, cruise(phi), 5);
   ASSERT_TRUE(r.converged) << r.reason;
   const ClosedForm c = closed_form(1.0 / std::cos(phi));
   EXPECT_NEAR(r.phi_rad, phi, 1e-12);  // held
   EXPECT_NEAR(r.alpha_rad, c.alpha, 1e-5);
   EXPECT_NEAR(r.pitch_trim, c.elevator, 1e-5);
   EXPECT_NEAR(r.throttle, c.throttle, 1e-5);
-  EXPECT_NEAR(r.beta_rad, 0.0, 1e-5);
-  EXPECT_NEAR(r.aileron, 0.0, 1e-5);
-  EXPECT_NEAR(r.rudder, 0.0, 1e-5);
+  // JSBSim's turn rate g tan(phi) / V takes the body's bank for the wind axes' one, so the turn
+  // needs a little sideslip (of order alpha^2 / 2 relative: below 1e-3 rad here); the rolling and
+  // yawing moments are zero at it: Cl = -0.1 beta + 0.2 da = 0, Cn = 0.1 beta - 0.15 dr = 0.
+  EXPECT_LT(std::abs(r.beta_rad), 1e-3);
+  EXPECT_NEAR(r.aileron, 0.5 * r.beta_rad, 1e-6);
+  EXPECT_NEAR(r.rudder, r.beta_rad / 1.5, 1e-6);
   // The heading rate of the trimmed body rates: (q sin(phi) + r cos(phi)) / cos(theta).
   const Vec3 w = r.state.w_IB_B();
   const double psidot = (w.y() * std::sin(r.phi_rad) + w.z() * std::cos(r.phi_rad)) / std::cos(r.theta_rad);
   EXPECT_NEAR(psidot, kG * std::tan(phi) / 60.0, 1e-9);
-  // Level: theta follows from gamma = 0 at beta = 0, tan(theta) = cos(phi) tan(alpha).
-  EXPECT_NEAR(std::tan(r.theta_rad), std::cos(phi) * std::tan(r.alpha_rad), 1e-9);
+  // Level: gamma = 0 gives tan(theta) = (sin(phi) sin(beta) + cos(phi) sin(alpha) cos(beta)) / (cos(alpha) cos(beta)).
+  const double a = r.alpha_rad, b = r.beta_rad;
+  EXPECT_NEAR(std::tan(r.theta_rad), (std::sin(phi) * std::sin(b) + std::cos(phi) * std::sin(a) * std::cos(b)) / (std::cos(a) * std::cos(b)), 1e-9);
 }
 
 TEST(JsbsimTrim, GroundTrimRestsOnTheSprings) {
