@@ -22,6 +22,7 @@
 #include "fdmkit/io/jsbsim_script_reader.hpp"
 #include "fdmkit/run/jsbsim_script_run.hpp"
 #include "fdmkit/sim/simulation.hpp"
+#include "support/fcs_builder.hpp"
 
 namespace fdmkit {
 namespace {
@@ -322,6 +323,70 @@ TEST(JsbsimTrim, FcsInTrimPassesActuatorsAndSettlesFilters) {
   f.prop("fcs/pitch-trim-cmd-norm") = 0.0;
   jsbsim_sample(*f.model, f.env, Controls{}, 2.0 / 120.0, ws, f.x);
   EXPECT_NEAR(f.prop("fcs/elevator-pos-norm"), 0.8 - 0.5 / 120.0, 1e-12);
+}
+
+// fcs_run's trimming against JSBSim's trim semantics and the filters' steady states: the DC gain
+// of (c1 s + c2) / (c3 s + c4) is c2 / c4, of (c1 s^2 + c2 s + c3) / (c4 s^2 + c5 s + c6) c3 / c6, of a
+// washout 0; a settled filter's Tustin recurrence is at its fixed point, so ordinary frames with
+// the same input keep the output.
+TEST(JsbsimTrimFcs, FiltersGiveTheirSteadyStateAndStayThere) {
+  test::FcsBuilder b;
+  const int x = b.signal("x");
+  const int ll = b.add(FcsKind::LeadLag, "ll", {{x, false}});
+  const std::array<double, 4> cl{0.5, 3.0, 0.25, 2.0};
+  for (std::size_t i = 0; i < 4; ++i) b.at(ll).c[i] = b.number(cl[i]);
+  const int wo = b.add(FcsKind::Washout, "wo", {{x, false}});
+  b.at(wo).c[0] = b.number(1.5);
+  const int so = b.add(FcsKind::SecondOrder, "so", {{x, false}});
+  const std::array<double, 6> c2{0.0, 1.0, 8.0, 1.0, 2.4, 16.0};
+  for (std::size_t i = 0; i < 6; ++i)
+    if (c2[i] != 0.0) b.at(so).c[i] = b.number(c2[i]);
+  b.done(0.01);
+  b[x] = 0.7;
+  fcs_run(b.f, b.s.data(), b.st.data(), b.dt, 0, /*trimming=*/true);
+  EXPECT_DOUBLE_EQ(b.out(ll), 0.7 * 3.0 / 2.0);
+  EXPECT_DOUBLE_EQ(b.out(wo), 0.0);
+  EXPECT_DOUBLE_EQ(b.out(so), 0.7 * 8.0 / 16.0);
+  for (int k = 0; k < 50; ++k) b.run();
+  EXPECT_NEAR(b.out(ll), 0.7 * 3.0 / 2.0, 1e-12);
+  EXPECT_NEAR(b.out(wo), 0.0, 1e-12);
+  EXPECT_NEAR(b.out(so), 0.7 * 8.0 / 16.0, 1e-12);
+}
+
+TEST(JsbsimTrimFcs, IntegratorsHoldAndKinematicsReachTheirInput) {
+  test::FcsBuilder b;
+  const int e = b.signal("e");
+  const int in = b.add(FcsKind::Integrator, "i", {{e, false}});
+  b.at(in).ki = b.number(2.0);
+  const int f = b.signal("f", 1.0);
+  const int k = b.add(FcsKind::Kinematic, "flaps", {{f, false}});
+  b.at(k).detents = {0.0, 10.0, 30.0};
+  b.at(k).transition_times_s = {0.0, 2.0, 4.0};
+  b.done(0.01);
+  b[e] = 1.0;
+  for (int n = 0; n < 10; ++n) b.run();
+  // Trapezoidal from a zero input memory: ki dt (0.5 + 9) = 0.19.
+  EXPECT_NEAR(b.out(in), 2.0 * 0.01 * 9.5, 1e-12);
+  b[e] = 5.0;
+  for (int n = 0; n < 3; ++n) fcs_run(b.f, b.s.data(), b.st.data(), b.dt, 10 + n, /*trimming=*/true);
+  EXPECT_NEAR(b.out(in), 0.19, 1e-12);  // held (fdmkit's choice: JSBSim would integrate on)
+  EXPECT_DOUBLE_EQ(b.out(k), 30.0);     // FGKinemat in trim: the input at once
+  b.run();  // then trapezoidal from the trim's input memory: + ki dt (5 + 5) / 2
+  EXPECT_NEAR(b.out(in), 0.19 + 2.0 * 0.01 * 5.0, 1e-12);
+}
+
+TEST(JsbsimTrim, PullUpAtOneGIsTheLevelTrim) {
+  // Mode 3 at the default load factor 1: q = g (n - cos(gamma)) / V = 0, and its equations (load
+  // factor, heading = track) give the level flight of modes 0 and 1.
+  Fixture f;
+  const JsbsimTrimResult r = jsbsim_trim(*f.model, f.env, Controls{}, f.x, 0.0, cruise(), 3);
+  ASSERT_TRUE(r.converged) << r.reason;
+  const ClosedForm c = closed_form(1.0);
+  EXPECT_NEAR(r.alpha_rad, c.alpha, 1e-5);
+  EXPECT_NEAR(r.pitch_trim, c.elevator, 1e-5);
+  EXPECT_NEAR(r.throttle, c.throttle, 1e-5);
+  EXPECT_NEAR(r.beta_rad, 0.0, 1e-5);
+  EXPECT_NEAR(r.phi_rad, 0.0, 1e-5);
 }
 
 // A JSBSim root holding the aircraft, an initialisation file and a script that trims.
