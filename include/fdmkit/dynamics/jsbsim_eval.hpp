@@ -21,8 +21,7 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
 // trimming: JSBSim's trim status: the flight-control system settles in this one frame (fcs_run's
 // trimming), the engines go to their steady state for the current commands.
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
-                   Workspace& ws, State& x, bool redo_frame = false,
-                   bool trimming = false);
+                   Workspace& ws, State& x, bool redo_frame = false, bool trimming = false);
 
 // A JSBSim built-in property of an evaluated instant (ev from evaluate() of x at t), in its unit.
 double jsbsim_builtin_value(JsbSource source, int index, const AircraftModel& model, const EarthModel& earth,
