@@ -203,7 +203,7 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
                           " not followed: fdmkit integrates every state with one method (rk4 unless --integrator says otherwise) at the script's dt");
       return JsbTarget::Ignored;
     }
-    if (name == "simulation/do_simple_trim") jsb_fail(f, at, "simulation/do_simple_trim is not supported yet");
+    if (name == "simulation/do_simple_trim") return JsbTarget::Trim;
     if (name == "atmosphere/delta-T") return JsbTarget::ZeroOnly;
     return JsbTarget::Property;
   };
@@ -221,6 +221,7 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
   const fs::path aircraft_file = dir / (aircraft + ".xml");
   if (!fs::is_regular_file(aircraft_file)) jsb_fail(f, use, "aircraft file not found: " + aircraft_file.string());
   // The initialisation file first: the engines it starts running are properties of the aircraft.
+  std::string init_trim;  // a trim the file asks for: JSBSim's program trims before the script runs
   if (use.attribute("initialize")) {
     const fs::path init = dir / (std::string(use.attribute("initialize").value()) + ".xml");
     if (!fs::is_regular_file(init)) jsb_fail(f, use, "initialisation file not found: " + init.string());
@@ -234,19 +235,38 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
     }
     for (int e : ini.running)
       lo.declare.emplace_back(e < 0 ? std::string("propulsion/set-running") : "propulsion/engine[" + std::to_string(e) + "]/set-running", 1.0);
-    if (!ini.trim.empty())
-      jsb_fail(f, use, "the initialisation file asks for a '" + ini.trim + "' trim, which is not supported yet");
+    init_trim = ini.trim;
   }
   lo.declare.emplace_back("simulation/run_id", 0.0);  // JSBSim's run number: fdmkit runs one
   JsbsimAircraft ac = load_jsbsim_aircraft(aircraft_file.string(), lo);
   s.notices.insert(s.notices.end(), ac.notices.begin(), ac.notices.end());
   const JsbsimModel& jm = *ac.model->jsbsim;
 
+  if (!init_trim.empty()) {
+    static const char* modes[] = {"longitudinal", "full", "ground", "pullup", "custom", "turn"};
+    JsbEvent trim;
+    trim.name = "trim requested by the initialisation file";
+    trim.line = f.line_of(use);
+    JsbSet set;
+    set.target = JsbTarget::Trim;
+    set.name = "simulation/do_simple_trim";
+    set.where = f.path + ":" + std::to_string(trim.line);
+    set.value = static_cast<double>(std::find(std::begin(modes), std::end(modes), init_trim) - std::begin(modes));
+    trim.sets.push_back(set);
+    s.events.push_back(trim);  // no condition: it fires at the first frame, before the script's events
+  }
   for (RawEvent& re : raw) {
     re.ev.condition = resolve(re.cond, jm);
     for (RawSet& rs : re.sets) {
       rs.set.name = rs.name;
       rs.set.target = target_of(rs.name, rs.node);
+      if (rs.set.target == JsbTarget::Trim) {
+        const double mode = rs.set.value;
+        if (!(mode >= 0.0 && mode <= 6.0) || mode != std::floor(mode))
+          jsb_fail(f, rs.node, "simulation/do_simple_trim takes a trim mode 0 to 6 (JSBSim: \"Illegal trimming mode!\"), got " + std::string(rs.node.attribute("value").value()));
+        if (rs.set.type != JsbSetType::Value || rs.set.action != JsbAction::Step)
+          jsb_fail(f, rs.node, "simulation/do_simple_trim is set with FG_VALUE and FG_STEP only (the mode is a number, not a transition)");
+      }
       if (rs.set.target == JsbTarget::Property) {
         rs.set.slot = jm.slot_of(rs.name);
         if (rs.set.slot < 0) jsb_fail(f, rs.node, "no property '" + rs.name + "' in aircraft '" + aircraft + "' (JSBSim stops here too)");

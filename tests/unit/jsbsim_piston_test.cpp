@@ -173,32 +173,6 @@ TEST(JsbsimPiston, TipMachCorrections) {
   EXPECT_NEAR(r.at(r.u.propeller.out.power_ftlbps), cp * rho * n * n * n * std::pow(kD, 5), 1e-7);
 }
 
-// Lycoming rates the (I)O-320 at 160 hp at 2700 rpm, full throttle, sea level. JSBSim's model
-// with eng_io320.xml does not meet it: its bsfc (0.32 lb/hp/h, a best-economy figure) applied to
-// the full-rich fuel flow c172x's mixture schedule gives (1.3 times stoichiometric, 13.6 gph)
-// yields 216 hp at 2700 rpm, 35 % over the rating (stoichiometric, mixture 1/1.3: 140 hp). This code reproduces JSBSim's own thrust to
-// 0.01 % (StartAndTakeOffRollFollowJsbsimC1723: the static RPM, 2516, absorbs 200 hp), so the
-// excess is the data file's, not the port's: the test is kept, disabled, to show it (run it with
-// --gtest_also_run_disabled_tests).
-TEST(JsbsimPiston, DISABLED_FullThrottlePowerAtSeaLevelAndRatedRpmIsTheRating) {
-  SKIP_WITHOUT_REFERENCE();
-  for (double mixture : {1.0, 1.0 / 1.3}) {  // full rich; stoichiometric
-    Rig r;
-    r.air(0.0, 0.0);
-    r.at(r.u.engine.in.throttle) = 1.0;
-    r.at(r.u.engine.in.mixture) = mixture;
-    r.at(r.u.engine.out.set_running) = 1.0;
-    for (int i = 0; i < 600; ++i) {  // the manifold settles (1 s lag); the RPM is held at 2700
-      r.at(r.u.propeller.out.propeller_rpm) = 2700.0;
-      r.step(0.0, 0.02);
-    }
-    const double hp = r.at(r.u.engine.out.power_hp);
-    std::printf("IO-320 at 2700 rpm, sea level, full throttle, mixture %.3f: %.2f hp, MAP %.2f inHg, %.2f gph\n",
-                mixture, hp, r.at(r.u.engine.out.map_inhg), r.at(r.u.engine.out.fuel_flow_gph));
-    EXPECT_NEAR(hp, 160.0, 0.05 * 160.0) << "mixture " << mixture;
-  }
-}
-
 // Full throttle at sea level: the manifold settles at maxmp (FGPiston sizes the airbox impedance
 // so that the full-throttle manifold pressure at the rated piston speed is maxmp).
 TEST(JsbsimPiston, FullThrottleManifoldPressureAtRatedRpmIsMaxmp) {
