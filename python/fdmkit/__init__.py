@@ -37,7 +37,7 @@ def native():
 
 _NATIVE = ("Aircraft", "Scenario", "Simulation", "SimulationState", "SimulationBatch", "ChannelSet",
            "ControlHandle", "StepStatus", "ModelError", "load_aircraft", "load_scenario", "read_toml",
-           "to_toml", "channels", "control_names", "run_scenario", "status_text", "status_name",
+           "to_toml", "channels", "control_names", "run_scenario", "run_jsbsim_script", "status_text", "status_name",
            "TrimError", "TrimFailure", "TrimResult", "LinearModel", "TransferFunction", "Mode",
            "PerformanceModel", "trim", "linearize", "linear_output_names", "modes", "stability",
            "compare")
@@ -45,8 +45,8 @@ _NATIVE = ("Aircraft", "Scenario", "Simulation", "SimulationState", "SimulationB
 if _fdmkit is not None:
     from ._fdmkit import (Aircraft, ChannelSet, ControlHandle, ModelError, Scenario,  # noqa: F401
                           Simulation, SimulationBatch, SimulationState, StepStatus, channels,
-                          control_names, load_aircraft, load_scenario, read_toml, run_scenario,
-                          status_name, status_text, to_toml)
+                          control_names, load_aircraft, load_scenario, read_toml, run_jsbsim_script,
+                          run_scenario, status_name, status_text, to_toml)
     from ._fdmkit import (LinearModel, Mode, PerformanceModel, TransferFunction,  # noqa: F401
                           TrimError, TrimFailure, TrimResult, linear_output_names, linearize, modes,
                           stability, trim)

@@ -8,9 +8,12 @@
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/jsbsim_aircraft.hpp"
+#include "fdmkit/io/jsbsim_script_reader.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
+#include "fdmkit/run/jsbsim_script_run.hpp"
 #include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/simulation.hpp"
 
@@ -41,8 +44,51 @@ const char* status_name(StepStatus s) {
   return "?";
 }
 
+// A JSBSim run script (its events, trims and notices), as `fdmkit run SCRIPT.xml` flies it.
+py::dict run_jsbsim_script_py(const std::string& path, const std::string& out, const std::string& jsbsim_root,
+                              const std::vector<std::string>& jsbsim_properties, bool allow_unsupported,
+                              const std::string& integrator) {
+  JsbsimScriptOptions o;
+  o.root = jsbsim_root;
+  o.allow_unsupported = allow_unsupported;
+  o.out_csv = out.empty() ? "out/" + fs::path(path).stem().string() + ".csv" : out;
+  RunSummary r;
+  JsbsimScript script;
+  {
+    py::gil_scoped_release nogil;
+    script = load_jsbsim_script(path, o);
+    if (!integrator.empty()) {
+      auto k = integrator_from_name(integrator);
+      if (!k) throw ModelError("", 0, "integrator", "unknown integrator '" + integrator + "'; expected euler, ab2, ab3, rk4 or rk45");
+      script.scenario.integrator = *k;
+    }
+    JsbsimRunOptions ro;
+    ro.quiet = true;
+    ro.jsbsim_properties = jsbsim_properties;
+    r = run_jsbsim_script(script, ro);
+  }
+  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state: " + r.divergence);
+  py::dict d;
+  d["scenario"] = path;
+  d["aircraft"] = script.scenario.aircraft->name;
+  d["status"] = step_status_text(r.status);
+  d["end_time_s"] = r.end_time_s;
+  d["steps"] = r.steps;
+  d["rows"] = r.rows;
+  d["csv"] = r.csv_path;
+  d["sidecar"] = r.sidecar_path;
+  d["notices"] = script.notices;
+  d["wall_time_s"] = r.wall_time_s;
+  return d;
+}
+
 py::dict run_scenario_py(py::handle source, const std::string& out, double duration_s, double dt_s,
                          const std::string& integrator) {
+  if (is_path(source) && is_jsbsim_file(to_path(source), "runscript")) {
+    if (duration_s > 0.0 || dt_s > 0.0)
+      throw ModelError(to_path(source), 0, "duration_s", "a JSBSim script sets its own end and dt (<run end dt>)");
+    return run_jsbsim_script_py(to_path(source), out, "", {}, false, integrator);
+  }
   std::string label;
   Scenario s;
   if (is_path(source)) {
@@ -163,6 +209,10 @@ ScenarioPtr scenario_from(py::handle source, const std::string& base_dir, py::ha
   } else if (is_path(source)) {
     const std::string path = to_path(source);
     py::gil_scoped_release nogil;
+    if (is_jsbsim_file(path, "runscript")) {
+      if (given) throw ModelError(path, 0, "aircraft", "a JSBSim script names its own aircraft (<use aircraft=...>)");
+      return std::make_shared<Scenario>(load_jsbsim_script(path).scenario);
+    }
     if (given) s = std::make_shared<Scenario>(prepare(compile_scenario(parse_toml_file(path), path, fs::path(path).parent_path().string(), given)));
     else s = std::make_shared<Scenario>(prepare(load_scenario(path)));
   } else {
@@ -348,6 +398,8 @@ void bind_io(py::module_& m) {
         },
         py::arg("source"), py::arg("base_dir") = "", py::arg("aircraft") = py::none(), py::arg("file") = "<dict>",
         "Loads a scenario from a TOML file (path) or a dict with the same keys\n"
+        "(or a JSBSim run script: its aircraft, initial condition, Earth and dt; its events run only\n"
+        "through run_jsbsim_script / run_scenario)\n"
         "(docs/scenario-format.md). For a dict, `base_dir` resolves the relative aircraft path\n"
         "(default: the working directory), its 'aircraft' may also be an inline aircraft dict, and\n"
         "`file` labels errors. `aircraft` (Aircraft, path or dict) is used instead of the scenario's\n"
@@ -392,6 +444,16 @@ void bind_io(py::module_& m) {
           for (auto n : kControlNames) v.emplace_back(n);
           return v;
         }, "The control channel names (with units), in the order of the controls arrays.");
+
+  m.def("run_jsbsim_script", &run_jsbsim_script_py, py::arg("path"), py::arg("out") = "", py::arg("jsbsim_root") = "",
+        py::arg("jsbsim_properties") = std::vector<std::string>{}, py::arg("allow_unsupported") = false,
+        py::arg("integrator") = "",
+        "Flies a JSBSim run script as `fdmkit run SCRIPT.xml` does (its events, trims and property\n"
+        "settings; docs/jsbsim.md): writes the CSV (out, else out/<script>.csv; `jsbsim_properties` adds\n"
+        "columns named by JSBSim properties in JSBSim's units) and its JSON sidecar, and returns a dict\n"
+        "with the status, end time, rows, paths, the reader's notices and the wall time. The JSBSim root\n"
+        "defaults to the nearest folder above the script holding aircraft/. run_scenario(path) of a\n"
+        "script does the same with the defaults.");
 
   m.def("run_scenario", &run_scenario_py, py::arg("scenario"), py::arg("out") = "", py::arg("duration_s") = 0.0,
         py::arg("dt_s") = 0.0, py::arg("integrator") = "",
