@@ -11,6 +11,7 @@
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/jsbsim_aircraft.hpp"
 #include "fdmkit/io/jsbsim_initialize.hpp"
+#include "fdmkit/io/nearest_name.hpp"
 #include "jsbsim_xml.hpp"
 
 namespace fdmkit {
@@ -269,7 +270,12 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
       }
       if (rs.set.target == JsbTarget::Property) {
         rs.set.slot = jm.slot_of(rs.name);
-        if (rs.set.slot < 0) jsb_fail(f, rs.node, "no property '" + rs.name + "' in aircraft '" + aircraft + "' (JSBSim stops here too)");
+        if (rs.set.slot < 0) {
+          std::vector<std::string> known = jsbsim_builtin_names();
+          for (const std::string& n : jm.names) if (!n.empty()) known.push_back(n);
+          jsb_fail(f, rs.node, "no property '" + rs.name + "' in aircraft '" + aircraft + "' (JSBSim stops here too)" +
+                                   did_you_mean(rs.name, known));
+        }
       }
       re.ev.sets.push_back(rs.set);
     }

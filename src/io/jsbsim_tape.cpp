@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fdmkit/io/error.hpp"
+#include "fdmkit/io/nearest_name.hpp"
 
 namespace fdmkit {
 namespace {
@@ -103,10 +104,14 @@ void JsbsimTape::check_reads() const {
     const auto& where = read.second;
     if (written_.count(slot)) continue;
     if (std::any_of(sources_.begin(), sources_.end(), [&](const JsbSourceBinding& b) { return b.slot == slot; })) continue;
-    throw ModelError(where.first, where.second, names_[static_cast<std::size_t>(slot)],
+    // The nearest property this aircraft has or fdmkit computes, for a misspelt name.
+    std::vector<std::string> known = jsbsim_builtin_names();
+    for (const int w : written_) known.push_back(names_[static_cast<std::size_t>(w)]);
+    const std::string& name = names_[static_cast<std::size_t>(slot)];
+    throw ModelError(where.first, where.second, name,
                      "this property is read but nothing writes it: it is neither a JSBSim built-in property fdmkit "
                      "computes (docs/jsbsim.md lists them), nor a function, a flight-control component or a declared "
-                     "<property> of this aircraft or its systems");
+                     "<property> of this aircraft or its systems" + did_you_mean(name, known));
   }
 }
 

@@ -1,9 +1,11 @@
 // The JSBSim built-in properties fdmkit computes itself, by their (normalised) names. Each is
 // given in JSBSim's unit and sign (src/dynamics/jsbsim_eval.cpp computes them); a property not
 // in this table is an ordinary property of the aircraft's files.
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "fdmkit/model/jsbsim_model.hpp"
 
@@ -90,6 +92,16 @@ bool jsbsim_builtin(const std::string& name, JsbSource& source, int& index) {
     if (leaf == "/wheel-speed-fps") { source = JsbSource::WheelSpeedFps; return true; }
   }
   return false;
+}
+
+std::vector<std::string> jsbsim_builtin_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, source] : table()) names.push_back(name);
+  for (const char* p : {"contact/unit[i]/WOW", "gear/unit[i]/WOW", "contact/unit[i]/compression-ft",
+                        "gear/unit[i]/compression-ft", "gear/unit[i]/wheel-speed-fps"})
+    names.emplace_back(p);
+  std::sort(names.begin(), names.end());  // a stable order: ties in a suggestion go the same way
+  return names;
 }
 
 }  // namespace fdmkit

@@ -252,3 +252,34 @@ TEST(JsbsimFcsErrors, UnknownComponentMissingInputAndUnwrittenProperty) {
 
 }  // namespace
 }  // namespace fdmkit
+
+namespace fdmkit {
+namespace {
+
+// A loop in the FCS (A reads B, B reads A) is not an error in JSBSim: components run in file order,
+// so A sees B's value of the previous frame. From 0: A_n = B_(n-1) + 1 and B_n = 2 A_n, so
+// A_n = 2 A_(n-1) + 1 = 2^n - 1 and B_n = 2^(n+1) - 2.
+TEST(JsbsimFcs, ALoopReadsThePreviousFramesValueAsJsbsimDoes) {
+  const std::string p = write_aircraft("loop", R"(  <system name="loop">
+    <property value="0"> test/b </property>
+    <channel name="loop">
+      <fcs_function name="test/a">
+        <function> <sum> <property> test/b </property> <value> 1 </value> </sum> </function>
+      </fcs_function>
+      <pure_gain name="test/b">
+        <input> test/a </input>
+        <gain> 2 </gain>
+      </pure_gain>
+    </channel>
+  </system>
+)");
+  Frames f(p, 0.01);
+  for (int n = 1; n <= 6; ++n) {
+    f.frame();
+    EXPECT_DOUBLE_EQ(f.at("test/a"), std::pow(2.0, n) - 1.0) << "frame " << n;
+    EXPECT_DOUBLE_EQ(f.at("test/b"), std::pow(2.0, n + 1) - 2.0) << "frame " << n;
+  }
+}
+
+}  // namespace
+}  // namespace fdmkit

@@ -200,6 +200,11 @@ TEST(JsbsimReaderErrors, PropertyReadButNeverWritten) {
                "read but nothing writes it", 16);
 }
 
+TEST(JsbsimReaderErrors, AMisspeltBuiltInPropertyGetsTheNearestName) {
+  expect_error(write_aircraft("misspelt", aero_with("<property>aero/qbar-pfs</property>")),
+               "did you mean 'aero/qbar-psf'?", 16);
+}
+
 TEST(JsbsimReaderErrors, NonIncreasingBreakpoints) {
   expect_error(write_aircraft("bad_bp", aero_with(R"(<table><independentVar>aero/alpha-rad</independentVar>
       <tableData> 0.0 1.0

@@ -110,6 +110,8 @@ struct JsbsimModel {
 std::string jsbsim_normalise(std::string name);
 // Whether fdmkit computes this (normalised) JSBSim built-in property; index: a contact's number.
 bool jsbsim_builtin(const std::string& normalised, JsbSource& source, int& index);
+// Every built-in property name fdmkit computes (contacts as `.../unit[i]/...`), for suggestions.
+std::vector<std::string> jsbsim_builtin_names();
 
 using JsbsimModelPtr = std::shared_ptr<const JsbsimModel>;
 
