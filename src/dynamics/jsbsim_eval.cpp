@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fdmkit/dynamics/fcs_run.hpp"
+#include "fdmkit/dynamics/jsbsim_propulsion.hpp"
 #include "fdmkit/env/atmosphere.hpp"
 #include "fdmkit/model/jsbsim_model.hpp"
 
@@ -39,6 +40,33 @@ double calibrated_airspeed(double mach, double pressure) {
     (impact_ratio(mid) < x ? lo : hi) = mid;
   }
   return a0 * 0.5 * (lo + hi);
+}
+
+// The US 1976 standard atmosphere's geometric altitude of a density (JSBSim's density altitude,
+// FGStandardAtmosphere::CalculateDensityAltitude): the barometric formula solved for the height
+// in the layer that holds the density. Layer bases (geopotential m) and lapse rates (K/m).
+double density_altitude_m(double rho) {
+  static const double kBase[] = {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0};
+  static const double kLapse[] = {-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002};
+  struct Layer { double T, rho; };
+  static const auto layers = [] {
+    std::array<Layer, 7> l{};
+    const Atmosphere std_atm;
+    for (int i = 0; i < 7; ++i) {
+      const AtmosphereSample a = std_atm.at_geopotential(kBase[i]);
+      l[static_cast<std::size_t>(i)] = {a.temperature, a.density};
+    }
+    return l;
+  }();
+  if (!(rho > 0.0)) return us1976::kMaxGeometricAltitude;
+  int b = 0;
+  while (b < 6 && rho < layers[static_cast<std::size_t>(b) + 1].rho) ++b;
+  const double R = us1976::kGasConstant / us1976::kMolarMass, g0 = us1976::kG0;
+  const Layer& L = layers[static_cast<std::size_t>(b)];
+  const double lapse = kLapse[b];
+  const double h = lapse != 0.0 ? kBase[b] + (L.T / lapse) * (std::pow(rho / L.rho, -1.0 / (1.0 + g0 / (R * lapse))) - 1.0)
+                                 : kBase[b] - R * L.T / g0 * std::log(rho / L.rho);
+  return geopotential_to_geometric(h);
 }
 
 struct Instant;
@@ -156,6 +184,7 @@ double source_value(const JsbSourceBinding& b, const Instant& in) {
     case S::FbxGearLbs: return ev.gear.f_B.x() / kLbf;
     case S::FbzGearLbs: return ev.gear.f_B.z() / kLbf;
     case S::CgXIn: return -(ev.mass.mass > 0.0 ? ev.mass.cg_B : in.model.mass.cg_B).x() / 0.0254;
+    case S::DensityAltitudeFt: return density_altitude_m(ev.atmosphere.density) / kFt;
     case S::ContactWow: {
       const auto i = static_cast<std::size_t>(b.index);
       return i < ev.gear.compression.size() && ev.gear.compression[i] > 0.0 ? 1.0 : 0.0;
@@ -257,6 +286,15 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
     ev.coefficients[int(Coef::Cn)] = ev.m_aero_B.z() / (qS * model.reference.span);
   }
 
+  // The engines' thrust of this frame (held over the step), along each thruster's axis at its location.
+  for (const JsbsimEngine& e : jm.propulsion.engines) {
+    const double thrust = v[e.thrust_lbs] * kLbf;
+    if (thrust == 0.0) continue;
+    const Vec3 fe = thrust * e.R_BT.col(0);
+    ev.f_thrust_B += fe;
+    ev.m_thrust_B += (e.location_B - cg).cross(fe);
+  }
+
   // External reactions: a magnitude along a unit direction given in its frame, at its location.
   const Mat3 R_BI = ev.R_IB.transpose();
   for (const JsbExternalForce& e : jm.external_forces) {
@@ -266,7 +304,7 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
     const double n = dir.norm();
     if (!(n > 0.0)) continue;
     dir /= n;
-    Vec3 d_B;
+    Vec3 d_B = dir;
     switch (e.frame) {
       case JsbForceFrame::Body: d_B = dir; break;
       case JsbForceFrame::Wind: d_B = wind_to_body(air.alpha, air.beta) * dir; break;
@@ -280,7 +318,7 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
 }
 
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
-                   Workspace& ws, State& x, bool redo_frame) {
+                   Workspace& ws, State& x, bool redo_frame, bool trimming) {
   const JsbsimModel& jm = *model.jsbsim;
   Evaluation& ev = ws.scratch;
   evaluate(model, env, x, u, t, ws, ev);
@@ -290,6 +328,7 @@ void jsbsim_sample(const AircraftModel& model, const Environment& env, const Con
   // system and the script (JSBSim's order within a frame), then one frame of the flight-control
   // system on the same array (its fcs_functions are tape ranges it runs in component order).
   jm.program->evaluate_range(v, 0, jm.aero_end, &ws.clamped_lookups);
+  jsbsim_engine_positions(jm.propulsion, v);  // FGFCS: positions follow commands unless a channel writes them
   if (jm.fcs) {
     const FcsSystem& fcs = *jm.fcs;
     const auto step = static_cast<std::uint64_t>(std::llround(std::max(t, 0.0) / fcs.prepared_dt));
@@ -300,6 +339,18 @@ void jsbsim_sample(const AircraftModel& model, const Environment& env, const Con
       else std::copy(states, states + fcs.state_count, before);
     }
     fcs_run(fcs, v, states, fcs.prepared_dt, step);
+  }
+  // Then the engines and tanks (FGPropulsion::Run after FGFCS::Run): their functions, one frame.
+  if (!jm.propulsion.empty()) {
+    const JsbsimPropulsion& p = jm.propulsion;
+    jm.program->evaluate_range(v, p.fn_begin, p.fn_end, &ws.clamped_lookups);
+    JsbEngineAir air;
+    air.qbar_psf = ev.air.qbar / kPsf;
+    air.temperature_R = ev.atmosphere.temperature / kRankine;
+    air.tat_c = ev.atmosphere.temperature * (1.0 + 0.2 * ev.air.mach * ev.air.mach) - 273.15;
+    air.density_ratio = ev.atmosphere.density / 1.225;  // over the US 1976 sea-level density
+    air.pressure_psf = ev.atmosphere.pressure / kPsf;
+    jsbsim_propulsion_frame(p, v, air, redo_frame, trimming);
   }
 }
 

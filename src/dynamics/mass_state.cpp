@@ -34,7 +34,37 @@ MassProperties finish(double m, const Vec3& first_moment, const Mat3& inertia_O)
 
 }  // namespace
 
+MassProperties jsbsim_mass_properties(const AircraftModel& model, const double* props) {
+  constexpr double kLb = 0.45359237;  // kg
+  const JsbsimModel& jm = *model.jsbsim;
+  const MassProperties& e = model.empty_mass;
+  double m = e.mass;
+  Vec3 S = e.mass * e.cg_B;
+  Mat3 I_O = e.inertia_B + e.mass * parallel_axis(e.cg_B);
+  for (std::size_t i = 0; i < model.point_masses.size(); ++i) {
+    const PointMass& p = model.point_masses[i];
+    const int slot = i < jm.pointmass_weight_slots.size() ? jm.pointmass_weight_slots[i] : -1;
+    const double w = slot >= 0 ? props[slot] * kLb : p.mass;
+    m += w;
+    S += w * p.position_B;
+    I_O += p.inertia_B + w * parallel_axis(p.position_B);
+  }
+  for (const JsbsimTank& t : jm.propulsion.tanks) {
+    const double lbs = props[t.contents];
+    const double w = lbs * kLb;
+    if (w == 0.0) continue;
+    const Vec3 r = t.drain_location_B + (lbs / t.capacity_lbs) * (t.location_B - t.drain_location_B);
+    m += w;
+    S += w * r;
+    I_O += w * parallel_axis(r);
+    if (t.radius_m > 0.0) I_O += (w * t.inertia_factor * 0.4 * t.radius_m * t.radius_m) * Mat3::Identity();
+  }
+  return finish(m, S, I_O);
+}
+
 MassProperties mass_properties(const AircraftModel& model, const State& x) {
+  if (model.jsbsim && model.layout.jsbsim_properties >= 0)
+    return jsbsim_mass_properties(model, x.d.data() + model.layout.jsbsim_properties);
   if (model.tanks.empty()) return model.mass;
   const MassProperties& m0 = model.mass;
   double dm = 0.0;

@@ -10,6 +10,7 @@
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/io/error.hpp"
 #include "jsbsim_fcs.hpp"
+#include "jsbsim_propulsion.hpp"
 #include "jsbsim_xml.hpp"
 
 namespace fdmkit {
@@ -38,14 +39,15 @@ void declare_fcs_builtins(JsbsimTape& tape) {
   tape.declare("simulation/terminate", 0.0);  // FGFDMExec's; fdmkit's scripts read it as their own
 }
 
-// FGFCS's per-engine commands and positions, for each <engine> of <propulsion> (declared even
-// while propulsion itself is unsupported, so the channels that set them translate).
-void declare_engine_commands(JsbsimTape& tape, int engines) {
+// FGFCS's per-engine commands and positions, for each <engine> of <propulsion>; copies: the
+// {command, position} pairs FGFCS::Run copies each frame before its channels.
+void declare_engine_commands(JsbsimTape& tape, int engines, std::vector<std::array<int, 2>>& copies) {
   for (int i = 0; i < engines; ++i) {
     const std::string k = i == 0 ? "" : "[" + std::to_string(i) + "]";
     for (const char* p : {"throttle", "mixture", "advance", "feather", "propeller-pitch"}) {
-      tape.declare(std::string("fcs/") + p + "-cmd-norm" + k, 0.0);
-      tape.declare(std::string("fcs/") + p + "-pos-norm" + k, 0.0);
+      const int cmd = tape.declare(std::string("fcs/") + p + "-cmd-norm" + k, 0.0);
+      const int pos = tape.declare(std::string("fcs/") + p + "-pos-norm" + k, 0.0);
+      if (std::strcmp(p, "propeller-pitch") != 0) copies.push_back({cmd, pos});
     }
   }
 }
@@ -162,7 +164,7 @@ struct Reader {
       p.position_B = jsb_location_B(f, loc);
       if (pm.child("form")) unsupported(f, pm.child("form"), "point-mass forms (tube, sphere ...) are not supported yet");
       if (pm.child("ixx") || pm.child("iyy") || pm.child("izz")) p.inertia_B = inertia_matrix(f, pm);
-      tape.declare("inertia/pointmass-weight-lbs[" + std::to_string(k) + "]", p.mass / 0.45359237);
+      jm.pointmass_weight_slots.push_back(tape.declare("inertia/pointmass-weight-lbs[" + std::to_string(k) + "]", p.mass / 0.45359237));
       model.point_masses.push_back(p);
       ++k;
     }
@@ -256,6 +258,10 @@ struct Reader {
     }
   }
   std::vector<JsbFcsChannel> fcs_channels;
+  std::vector<std::array<int, 2>> engine_copies;
+  JsbPropulsionReader propulsion{tape, aircraft_dir, out.root,
+                                 [this](const JsbFile& f, const pugi::xml_node& n, const std::string& w) { unsupported(f, n, w); },
+                                 [this](const JsbFile& f, const pugi::xml_node& n, const std::string& w) { notice(f, n, w); }};
   JsbFcsBuilder fcs_builder{tape, [this](const JsbFile& f, const pugi::xml_node& n, const std::string& what) { unsupported(f, n, what); }};
 
   // A <system> or <autopilot> in its own file: the file's block, then the referencing element's
@@ -408,9 +414,8 @@ struct Reader {
       else if (n == "propulsion") {
         int engines = 0;
         for (pugi::xml_node e : c.children("engine")) (void)e, ++engines;
-        declare_engine_commands(tape, engines);
-        for (pugi::xml_node e : c.children())
-          if (e.type() == pugi::node_element) unsupported(f, e, "propulsion (engines, thrusters, tanks) is not supported yet");
+        declare_engine_commands(tape, engines, engine_copies);
+        propulsion.read(f, c, opts.dt_s);
       } else if (n == "system" || n == "autopilot" || n == "flight_control") {
         if (c.attribute("file")) fcs_file(f, c);
         else fcs_block(f, c);
@@ -428,9 +433,12 @@ struct Reader {
     jm.aero_end = tape.here();
     fcs_builder.build(fcs_channels, opts.dt_s);
     jm.fcs_end = tape.here();
+    propulsion.compile();  // the engines' functions: their own range, run each frame after the FCS
     tape.check_reads();
     jm.reads_alpha_dot = tape.reads(JsbSource::AlphaDotRadSec);
     jm.sources = tape.sources();
+    jm.propulsion = propulsion.take();
+    jm.propulsion.fcs_copies = engine_copies;
     jm.program = tape.finish(jm.names, jm.defaults);
     if (!fcs_builder.empty())
       jm.fcs = std::make_shared<const FcsSystem>(fcs_builder.finish(jm.program.get(), jm.defaults, jm.names, opts.dt_s));
@@ -441,6 +449,8 @@ struct Reader {
     jm.outputs.flap_pos_deg = slot("fcs/flap-pos-deg");
     model.aero.uses_alpha_dot = jm.reads_alpha_dot;
     model.jsbsim = std::make_shared<JsbsimModel>(std::move(jm));
+    // FGMassBalance: the empty aircraft, the point masses and the tanks' initial contents.
+    model.mass = jsbsim_mass_properties(model, model.jsbsim->defaults.data());
     assign_state_layout(model);
   }
 };

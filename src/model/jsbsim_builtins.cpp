@@ -39,7 +39,7 @@ const std::unordered_map<std::string, JsbSource>& table() {
       {"attitude/phi-deg", S::PhiDeg}, {"attitude/theta-deg", S::ThetaDeg}, {"attitude/psi-deg", S::PsiDeg},
       {"flight-path/gamma-rad", S::GammaRad}, {"flight-path/gamma-deg", S::GammaDeg},
       {"atmosphere/rho-slugs_ft3", S::RhoSlugsFt3}, {"atmosphere/T-R", S::TemperatureR},
-      {"atmosphere/P-psf", S::PressurePsf}, {"atmosphere/a-fps", S::SoundSpeedFps},
+      {"atmosphere/P-psf", S::PressurePsf}, {"atmosphere/density-altitude", S::DensityAltitudeFt}, {"atmosphere/a-fps", S::SoundSpeedFps},
       {"inertia/weight-lbs", S::WeightLbs}, {"inertia/mass-slugs", S::MassSlugs},
       {"simulation/sim-time-sec", S::SimTimeSec},
       {"forces/fbx-aero-lbs", S::FbxAeroLbs}, {"forces/fby-aero-lbs", S::FbyAeroLbs}, {"forces/fbz-aero-lbs", S::FbzAeroLbs},

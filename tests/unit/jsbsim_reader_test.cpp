@@ -214,14 +214,13 @@ TEST(JsbsimReaderErrors, MissingMassBalance) {
   expect_error(write_aircraft("no_mass", "", false), "missing <mass_balance>");
 }
 
-TEST(JsbsimReaderErrors, UnsupportedPropulsionIsAnErrorUnlessAllowed) {
+TEST(JsbsimReaderErrors, MissingEngineFileIsAnErrorEvenWhenUnsupportedIsAllowed) {
+  // Engines are read (tests/unit/jsbsim_propulsion_test.cpp); a file not found is never a notice.
   const std::string p = write_aircraft("engines", "  <propulsion>\n    <engine file=\"eng\"/>\n  </propulsion>\n");
-  expect_error(p, "propulsion (engines, thrusters, tanks) is not supported yet", 15);
+  expect_error(p, "engine file 'eng' not found", 15);
   JsbsimLoadOptions o;
   o.allow_unsupported = true;
-  const JsbsimAircraft a = load_jsbsim_aircraft(p, o);
-  ASSERT_EQ(a.notices.size(), 1u);
-  EXPECT_NE(a.notices[0].find(":15: <engine>"), std::string::npos) << a.notices[0];
+  EXPECT_THROW(load_jsbsim_aircraft(p, o), ModelError);
 }
 
 }  // namespace

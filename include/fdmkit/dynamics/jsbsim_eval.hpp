@@ -18,8 +18,10 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
 // frame of the flight-control system, written into the held property array of x (its discrete
 // state). redo_frame: the frame at t again (a script changed a property after it ran), from the
 // component memory it started with, so that a frame's filters and integrators advance once.
+// The frame ends with the engines and tanks (dynamics/jsbsim_propulsion.hpp); trimming: the
+// engines settle to their steady state for the current commands and burn no fuel.
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
-                   Workspace& ws, State& x, bool redo_frame = false);
+                   Workspace& ws, State& x, bool redo_frame = false, bool trimming = false);
 
 // A JSBSim built-in property of an evaluated instant (ev from evaluate() of x at t), in its unit.
 double jsbsim_builtin_value(JsbSource source, int index, const AircraftModel& model, const EarthModel& earth,

@@ -16,6 +16,12 @@ MassProperties mass_properties(const AircraftModel& model, const State& x);
 // masses and `fuel_kg` in each tank. Load time and a scenario's fuel override use it.
 MassProperties loaded_mass_properties(const AircraftModel& model, const std::vector<double>& fuel_kg);
 
+// A JSBSim aircraft's (FGMassBalance): the empty aircraft, the point masses at the weights held in
+// props (inertia/pointmass-weight-lbs[i]) and each tank's contents (propulsion/tank[i]/contents-lbs)
+// at its location (moving toward its drain location as it empties), with the tank's own inertia.
+// mass_properties() takes this branch for a JSBSim aircraft. Allocation-free.
+MassProperties jsbsim_mass_properties(const AircraftModel& model, const double* props);
+
 // Time derivative of the inertia about the moving centre of mass (body axes) when the tanks
 // change at `tank_rate_kgps` (one per tank); `mp` are the mass properties of the same instant.
 Mat3 inertia_rate(const AircraftModel& model, const MassProperties& mp, const double* tank_rate_kgps);

@@ -15,6 +15,7 @@
 #include "fdmkit/math/rotation.hpp"
 #include "fdmkit/model/dave_program.hpp"
 #include "fdmkit/model/fcs.hpp"
+#include "fdmkit/model/jsbsim_propulsion.hpp"
 
 namespace fdmkit {
 
@@ -46,6 +47,8 @@ enum class JsbSource : std::uint8_t {
   NPilotYNorm, NPilotZNorm, VeKts, WheelSpeedFps,
   // contact/unit[i]/ and gear/unit[i]/ (index in JsbSourceBinding::index)
   ContactWow, ContactCompressionFt,
+  // atmosphere/density-altitude (ft: the standard atmosphere's altitude of this density)
+  DensityAltitudeFt,
 };
 
 struct JsbSourceBinding {
@@ -92,6 +95,11 @@ struct JsbsimModel {
   // without components.
   std::shared_ptr<const FcsSystem> fcs;
   std::vector<JsbExternalForce> external_forces;
+  // <propulsion>: engines, thrusters and tanks; their state in property slots.
+  JsbsimPropulsion propulsion;
+  // inertia/pointmass-weight-lbs[i] of AircraftModel::point_masses[i]: the mass properties of each
+  // evaluation are summed from these, the empty weight and the tank contents (FGMassBalance).
+  std::vector<int> pointmass_weight_slots;
 
   // Slots fdmkit writes back for logging and reads (JSBSim's fcs/... positions), -1 if absent.
   struct Outputs {
