@@ -614,3 +614,44 @@ TEST(NoAllocation, JsbsimFrameWithTheC172xFlightControlSystem) {
   EXPECT_EQ(allocs, 0);
   EXPECT_EQ(frees, 0);
 }
+
+// The F-16's frame with its turbine running in afterburner (the engine's functions, the engine
+// step, the fuel drawn from its four feeds) and the evaluations that apply its thrust and take the
+// mass from the tank contents allocate nothing.
+#include "fdmkit/dynamics/derivatives.hpp"
+
+TEST(NoAllocation, JsbsimFrameAndEvaluationWithTheF16Turbine) {
+  fdmkit::JsbsimLoadOptions o;
+  o.allow_unsupported = true;  // the nose-wheel brake group
+  const auto m = fdmkit::load_jsbsim_aircraft(std::string(FDMKIT_REFERENCE_DIR) + "/jsbsim/root/aircraft/f16/f16.xml", o).model;
+  ASSERT_FALSE(m->jsbsim->propulsion.engines.empty());
+  fdmkit::State x(m->layout);
+  fdmkit::initialize_substates(*m, x);
+  x.r_I() = fdmkit::Vec3(6378137.0 + 1000.0, 0.0, 0.0);
+  x.set_q_IB(Eigen::Quaterniond::Identity());
+  x.v_IB_I() = fdmkit::Vec3(0.0, 150.0, 0.0);
+  double* v = x.d.data() + m->layout.jsbsim_properties;
+  v[m->jsbsim->slot_of("propulsion/engine[0]/set-running")] = 1.0;
+  v[m->jsbsim->slot_of("fcs/throttle-cmd-norm")] = 1.0;
+  fdmkit::Environment env;
+  fdmkit::Workspace ws(*m);
+  ws.scratch.size_for(*m);
+  const double dt = m->jsbsim->propulsion.dt_s;
+  fdmkit::jsbsim_sample(*m, env, fdmkit::Controls{}, 0.0, ws, x);
+  fdmkit::Evaluation ev;
+  fdmkit::evaluate(*m, env, x, fdmkit::Controls{}, 0.0, ws, ev);
+  long allocs = 0, frees = 0;
+  {
+    fdmkit::CountingScope c;
+    for (int i = 1; i < 50; ++i) {
+      fdmkit::jsbsim_sample(*m, env, fdmkit::Controls{}, i * dt, ws, x);
+      fdmkit::evaluate(*m, env, x, fdmkit::Controls{}, i * dt, ws, ev);
+    }
+    fdmkit::jsbsim_sample(*m, env, fdmkit::Controls{}, 50 * dt, ws, x, /*redo_frame=*/true, /*trimming=*/true);
+    allocs = c.allocations();
+    frees = c.deallocations();
+  }
+  EXPECT_EQ(allocs, 0);
+  EXPECT_EQ(frees, 0);
+  EXPECT_GT(ev.f_thrust_B.x(), 20000.0 * 4.448);  // the afterburner's thrust is in the evaluation
+}
