@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include "fdmkit/dynamics/jsbsim_propulsion.hpp"
 #include "fdmkit/io/jsbsim_aircraft.hpp"
@@ -108,6 +109,21 @@ TEST(JsbsimTurbine, F16TestEngineStartThrustAndFuelBurnMatchJsbsim) {
   const double theirs = f.theirs("inertia/weight-lbs", 8.0) - f.theirs("inertia/weight-lbs", 22.0);
   EXPECT_GT(theirs, 1.0);
   EXPECT_NEAR(ours, theirs, 0.02 * theirs);
+}
+
+// FGMassBalance at the start: the empty weight, the point masses and the tanks' contents at their
+// locations give JSBSim's first inertia/weight-lbs and inertia/cg-x-in of each script (for the
+// 737 by hand: (83000 * 639 + 2 * 10000 * 520 + 4000 * 480) / 107000 = 610.813 in).
+TEST(JsbsimTurbine, ReferenceAircraftWeightAndCgMatchJsbsimAtTheStart) {
+  if (!fs::exists(kJsbsim + "/out/737_cruise.csv")) GTEST_SKIP() << "no JSBSim reference files";
+  for (const auto& [ac, script] : {std::pair{"f16", "f16_test"}, std::pair{"737", "737_cruise"}, std::pair{"B747", "B747_script1"}}) {
+    JsbsimLoadOptions o;
+    o.allow_unsupported = true;
+    const auto m = load_jsbsim_aircraft(kJsbsim + "/root/aircraft/" + ac + "/" + ac + ".xml", o).model;
+    const testing::CsvTable ref = testing::read_csv(kJsbsim + "/out/" + script + ".csv");
+    EXPECT_NEAR(m->mass.mass / 0.45359237, ref.values("/fdm/jsbsim/inertia/weight-lbs")[0], 1e-6) << ac;
+    EXPECT_NEAR(-m->mass.cg_B.x() / 0.0254, ref.values("/fdm/jsbsim/inertia/cg-x-in")[0], 1e-6) << ac;
+  }
 }
 
 }  // namespace
