@@ -66,18 +66,18 @@ struct F16Run {
   double theirs(const std::string& p, double t) const { return at(ref, "/fdm/jsbsim/" + p, t); }
 };
 
-F16Run fly_f16_test(double duration_s) {
+F16Run fly(const std::string& script, double duration_s) {
   JsbsimScriptOptions o;
-  o.allow_unsupported = true;
-  o.out_csv = (fs::temp_directory_path() / "fdmkit_jsbsim_turbine_f16_test.csv").string();
-  JsbsimScript s = load_jsbsim_script(kJsbsim + "/root/scripts/f16_test.xml", o);
-  s.scenario.duration = duration_s;
+  o.allow_unsupported = true;  // the F-16's nose-wheel brake group, the c172x's piston engine
+  o.out_csv = (fs::temp_directory_path() / ("fdmkit_jsbsim_turbine_" + script + ".csv")).string();
+  JsbsimScript s = load_jsbsim_script(kJsbsim + "/root/scripts/" + script + ".xml", o);
+  if (duration_s > 0.0) s.scenario.duration = duration_s;
   s.scenario.output.rate_hz = 10.0;
   JsbsimRunOptions ro;
   ro.quiet = true;
   ro.jsbsim_properties = {"forces/fbx-prop-lbs", "inertia/weight-lbs", "inertia/cg-x-in", "fcs/throttle-pos-norm"};
   run_jsbsim_script(s, ro);
-  return {testing::read_csv(o.out_csv), testing::read_csv(kJsbsim + "/out/f16_test.csv")};
+  return {testing::read_csv(o.out_csv), testing::read_csv(kJsbsim + "/out/" + script + ".csv")};
 }
 
 // f16_test: starter at 0.25 s, fuel on at N2 15 %, throttle ramps to 0.5 then to 1 (FCS: 2, full
@@ -89,7 +89,7 @@ F16Run fly_f16_test(double duration_s) {
 // 0.1 Mach), so 1 % is the band at 25 and 30 s.
 TEST(JsbsimTurbine, F16TestEngineStartThrustAndFuelBurnMatchJsbsim) {
   if (!fs::exists(kJsbsim + "/out/f16_test.csv")) GTEST_SKIP() << "no JSBSim reference files";
-  const F16Run f = fly_f16_test(31.0);
+  const F16Run f = fly("f16_test", 31.0);
   // Throttle position (the FCS doubles the command) along the ramps.
   for (double t : {5.0, 8.0, 20.0, 25.0})
     EXPECT_NEAR(f.ours("fcs/throttle-pos-norm", t), f.theirs("fcs/throttle-pos-norm", t), 0.02) << t;
@@ -109,6 +109,18 @@ TEST(JsbsimTurbine, F16TestEngineStartThrustAndFuelBurnMatchJsbsim) {
   const double theirs = f.theirs("inertia/weight-lbs", 8.0) - f.theirs("inertia/weight-lbs", 22.0);
   EXPECT_GT(theirs, 1.0);
   EXPECT_NEAR(ours, theirs, 0.02 * theirs);
+}
+
+// c172_runway_at_rest_cg_shift: the script changes inertia/pointmass-weight-lbs[...] at 1.5 s; the
+// weight and CG follow as JSBSim's do (to the printed digit, a frame of event timing aside).
+TEST(JsbsimTurbine, PointMassWeightsSetByAScriptMoveTheCgAsInJsbsim) {
+  if (!fs::exists(kJsbsim + "/out/c172_runway_at_rest_cg_shift.csv")) GTEST_SKIP() << "no JSBSim reference files";
+  const F16Run f = fly("c172_runway_at_rest_cg_shift", 0.0);
+  for (double t : {1.0, 2.0, 4.0}) {
+    EXPECT_NEAR(f.ours("inertia/weight-lbs", t), f.theirs("inertia/weight-lbs", t), 1e-6) << t;
+    EXPECT_NEAR(f.ours("inertia/cg-x-in", t), f.theirs("inertia/cg-x-in", t), 1e-6) << t;
+  }
+  EXPECT_GT(f.theirs("inertia/weight-lbs", 4.0) - f.theirs("inertia/weight-lbs", 1.0), 100.0);  // it does change
 }
 
 // FGMassBalance at the start: the empty weight, the point masses and the tanks' contents at their
