@@ -50,6 +50,7 @@ std::string aircraft(const std::string& name, const std::string& body, const cha
   const fs::path dir = fs::temp_directory_path() / "fdmkit_jsbsim_propulsion" / "aircraft" / name;
   write(dir / "Engines" / "test.xml", engine);
   write(dir / "Engines" / "direct.xml", "<?xml version=\"1.0\"?>\n<direct name=\"Direct\"/>\n");
+  write(dir / "Engines" / "nozzle.xml", "<?xml version=\"1.0\"?>\n<nozzle name=\"N\"> <area unit=\"FT2\"> 1.5 </area> </nozzle>\n");
   const fs::path p = dir / (name + ".xml");
   write(p, "<?xml version=\"1.0\"?>\n<fdm_config name=\"" + name + "\" version=\"2.0\">\n"
            "  <metrics> <wingarea unit=\"FT2\"> 100 </wingarea> <wingspan unit=\"FT\"> 20 </wingspan>"
@@ -69,8 +70,8 @@ std::string tank(double x_in, double capacity, double contents, int priority = 1
          std::to_string(priority) + " </priority> </tank>\n";
 }
 
-std::string engine(const std::string& feeds, const std::string& orient = "") {
-  return "    <engine file=\"test\"> " + feeds + " <thruster file=\"direct\">"
+std::string engine(const std::string& feeds, const std::string& orient = "", const std::string& thruster = "direct") {
+  return "    <engine file=\"test\"> " + feeds + " <thruster file=\"" + thruster + "\">"
          " <location unit=\"IN\"> <x> 100 </x> <y> -50 </y> <z> 10 </z> </location> " + orient + " </thruster> </engine>\n";
 }
 
@@ -163,10 +164,10 @@ struct Frames {
     EXPECT_GE(s, 0) << p;
     return v[static_cast<std::size_t>(s >= 0 ? s : 0)];
   }
-  void frame(bool trimming = false) {
+  void frame(bool trimming = false, bool redo = false) {
     const JsbsimPropulsion& p = model->jsbsim->propulsion;
     model->jsbsim->program->evaluate_range(v.data(), p.fn_begin, p.fn_end);
-    jsbsim_propulsion_frame(p, v.data(), JsbEngineAir{}, false, trimming);
+    jsbsim_propulsion_frame(p, v.data(), JsbEngineAir{}, redo, trimming);
   }
 };
 
@@ -231,6 +232,18 @@ TEST(JsbsimPropulsion, TurbineSpoolsTowardItsTargetAtFgSpoolUpRates) {
   EXPECT_NEAR(f.at("propulsion/engine[0]/thrust-lbs"), 10000.0, 1e-6);
 }
 
+TEST(JsbsimPropulsion, NozzleLosesTheAmbientPressureOnItsExitArea) {
+  // FGNozzle: thrust = max(0, engine thrust - p_ambient * area); sea level 2116.22 psf on 1.5 ft2.
+  Frames f(aircraft("nozzle", "  <propulsion>\n" + tank(100, 1000, 500) + engine("<feed>0</feed>", "", "nozzle") + "  </propulsion>\n"));
+  f.at("propulsion/engine[0]/set-running") = 1.0;
+  f.at("fcs/throttle-pos-norm") = 1.0;
+  f.frame();
+  EXPECT_NEAR(f.at("propulsion/engine[0]/thrust-lbs"), 10000.0 - 1.5 * 2116.22, 1e-6);
+  f.at("fcs/throttle-pos-norm") = 0.0;
+  f.frame(true);  // idle, 500 lbs: less than the pressure force
+  EXPECT_EQ(f.at("propulsion/engine[0]/thrust-lbs"), 0.0);
+}
+
 TEST(JsbsimPropulsion, StarterAndCutoffStartTheEngine) {
   // FGTurbine: starter spins N2 toward ignition (25.18 %) at 3 %/s; with the fuel on above 15 % N2
   // the start runs N2 to idle at 2 %/s, then the engine runs.
@@ -247,6 +260,24 @@ TEST(JsbsimPropulsion, StarterAndCutoffStartTheEngine) {
   f.frame();
   EXPECT_NEAR(f.at("propulsion/engine[0]/thrust-lbs"), 500.0, 1.0);
   EXPECT_EQ(f.at("propulsion/starter_cmd"), 0.0);  // a running engine drops its starter
+}
+
+TEST(JsbsimPropulsion, AFrameRunAgainAfterAScriptWriteIsTheFrameWithTheWriteBeforeIt) {
+  // A script's event at time t runs after the frame at t; fdmkit runs that frame again from the
+  // state before it. That must equal running the frame once with the command already written.
+  const std::string path = aircraft("redo", "  <propulsion>\n" + tank(100, 1000, 500) + engine("<feed>0</feed>") + "  </propulsion>\n");
+  Frames a(path), b(path);
+  for (int k = 0; k < 10; ++k) a.frame(), b.frame();
+  a.at("propulsion/starter_cmd") = 1.0;
+  a.frame();
+  b.frame();
+  b.at("propulsion/starter_cmd") = 1.0;
+  b.frame(false, /*redo=*/true);
+  for (int k = 0; k < 600; ++k) a.frame(), b.frame();
+  EXPECT_GT(a.at("propulsion/engine[0]/n2"), 10.0);
+  for (const char* p : {"propulsion/engine[0]/n2", "propulsion/engine[0]/n1", "propulsion/tank[0]/contents-lbs",
+                        "propulsion/engine[0]/fdmkit/phase"})
+    EXPECT_EQ(a.at(p), b.at(p)) << p;
 }
 
 }  // namespace
