@@ -289,10 +289,9 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
   // The engines' thrust of this frame (held over the step), along each thruster's axis at its location.
   for (const JsbsimEngine& e : jm.propulsion.engines) {
     const double thrust = v[e.thrust_lbs] * kLbf;
-    if (thrust == 0.0) continue;
     const Vec3 fe = thrust * e.R_BT.col(0);
     ev.f_thrust_B += fe;
-    ev.m_thrust_B += (e.location_B - cg).cross(fe);
+    ev.m_thrust_B += (e.location_B - cg).cross(fe) + (v[e.torque_lbsft] * kLbf * kFt) * e.R_BT.col(0);
   }
 
   // External reactions: a magnitude along a unit direction given in its frame, at its location.

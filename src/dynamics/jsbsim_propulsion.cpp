@@ -357,6 +357,7 @@ void jsbsim_propulsion_frame(const JsbsimPropulsion& p, double* v, const JsbEngi
       }
     }
     v[e.thrust_lbs] = out.thrust_lbs;
+    v[e.torque_lbsft] = out.torque_lbsft;
     if (!trimming) consume_fuel(p, e, v, out.fuel_flow_pps, p.dt_s);  // FGPropulsion: no burn while trimming
   }
   // The getters of the global commands: every engine's flag.

@@ -183,6 +183,7 @@ void JsbPropulsionReader::engine(const JsbFile& f, const pugi::xml_node& e, int 
   eng.mixture_pos = tape_.find(i == 0 ? "fcs/mixture-pos-norm" : "fcs/mixture-pos-norm[" + std::to_string(i) + "]");
   eng.running = state(indexed("propulsion/engine", i, "set-running"), 0.0);
   eng.thrust_lbs = state(indexed("propulsion/engine", i, "thrust-lbs"), 0.0);
+  eng.torque_lbsft = state(indexed("propulsion/engine", i, "fdmkit/thruster-moment-lbsft"), 0.0);
   eng.fuel_flow_pps = state(indexed("propulsion/engine", i, "fuel-flow-rate-pps"), 0.0);
   eng.fuel_flow_gph = state(indexed("propulsion/engine", i, "fuel-flow-rate-gph"), 0.0);
   eng.fuel_used_lbs = state(indexed("propulsion/engine", i, "fuel-used-lbs"), 0.0);

@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fdmkit/dynamics/derivatives.hpp"
 #include "fdmkit/dynamics/jsbsim_propulsion.hpp"
+#include "fdmkit/dynamics/substates.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/io/jsbsim_aircraft.hpp"
@@ -93,6 +95,29 @@ TEST(JsbsimPropulsion, ThrusterLocationAndOrientationInBodyAxes) {
   EXPECT_NEAR(e.R_BT(2, 0), -std::sin(10 * d), 1e-12);
   EXPECT_NEAR(e.R_BT.determinant(), 1.0, 1e-12);
   EXPECT_EQ(e.feeds, std::vector<int>{0});
+}
+
+TEST(JsbsimPropulsion, HeldThrustActsAlongTheThrusterAxisAtItsLocation) {
+  const auto m = load_jsbsim_aircraft(aircraft("wrench", "  <propulsion>\n" + tank(100, 100, 50) +
+      engine("<feed>0</feed>", "<orient unit=\"DEG\"> <roll> 0 </roll> <pitch> 10 </pitch> <yaw> 5 </yaw> </orient>") +
+      "  </propulsion>\n")).model;
+  State x(m->layout);
+  initialize_substates(*m, x);
+  x.r_I() = Vec3(6378137.0 + 1000.0, 0.0, 0.0);
+  x.set_q_IB(Eigen::Quaterniond::Identity());
+  x.v_IB_I() = Vec3(0.0, 50.0, 0.0);
+  x.d[static_cast<std::size_t>(m->layout.jsbsim_properties + m->jsbsim->slot_of("propulsion/engine[0]/thrust-lbs"))] = 1000.0;
+  Environment env;
+  Workspace ws(*m);
+  Evaluation ev;
+  evaluate(*m, env, x, Controls{}, 0.0, ws, ev);
+  const double d = M_PI / 180.0, T = 1000.0 * 4.4482216152605;
+  const Vec3 F = T * Vec3(std::cos(10 * d) * std::cos(5 * d), std::cos(10 * d) * std::sin(5 * d), -std::sin(10 * d));
+  EXPECT_NEAR((ev.f_thrust_B - F).norm(), 0.0, 1e-9);
+  // About the CG: 1000 lb at x 24, 200 lb at (50, 0, 10), 50 lb of fuel at x 100 -> CG (31.2, 0, 1.6)
+  // in, the thruster at (100, -50, 10): the arm in body axes is (-68.8, -50, -8.4) in.
+  const Vec3 r = Vec3(-68.8, -50.0, -8.4) * kIn;
+  EXPECT_NEAR((ev.m_thrust_B - r.cross(F)).norm(), 0.0, 1e-6);
 }
 
 void expect_error(const std::string& path, const std::vector<std::string>& fragments, const std::string& file, int line,

@@ -60,6 +60,9 @@ struct JsbsimEngine {
   int throttle_pos = -1, mixture_pos = -1;
   int running = -1;                       // propulsion/engine[i]/set-running (FGEngine::Running)
   int thrust_lbs = -1;                    // the thruster's thrust, held over the step
+  // The thruster's moment on the aircraft about its own x axis (a propeller's torque reaction,
+  // JsbsimThrusterOutput::torque_lbsft), lbs ft, held over the step; 0 for turbines.
+  int torque_lbsft = -1;
   int fuel_flow_pps = -1, fuel_flow_gph = -1, fuel_used_lbs = -1, starved = -1, reverser_rad = -1;
 };
 
