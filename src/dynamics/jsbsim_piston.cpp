@@ -323,7 +323,8 @@ JsbsimThrusterOutput jsbsim_piston_propeller_step(const JsbsimPistonPropeller& u
   const double all = get(props, e.in.set_running_all);
   if (e.in.set_running_all >= 0 && all != get(props, s.last_set_running_all)) {
     put(props, s.last_set_running_all, all);
-    if (all < 0.0 || static_cast<int>(all) == unit.index) {
+    // -2: the frame's "not written" (the property is write-only, jsbsim_propulsion_frame).
+    if (all == -1.0 || (all >= 0.0 && static_cast<int>(all) == unit.index)) {
       for (int slot : {e.in.throttle, e.in.throttle_cmd, e.in.mixture, e.in.mixture_cmd}) put(props, slot, 1.0);
       init_running(unit, props);
       settle = true;

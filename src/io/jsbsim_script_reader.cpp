@@ -234,8 +234,7 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
       w.steady_N_mps = ini.wind_N_mps;
       sc.env.wind = WindField(w);
     }
-    for (int e : ini.running)
-      lo.declare.emplace_back(e < 0 ? std::string("propulsion/set-running") : "propulsion/engine[" + std::to_string(e) + "]/set-running", 1.0);
+    lo.running = ini.running;
     init_trim = ini.trim;
   }
   lo.declare.emplace_back("simulation/run_id", 0.0);  // JSBSim's run number: fdmkit runs one

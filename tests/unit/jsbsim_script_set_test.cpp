@@ -91,15 +91,5 @@ TEST(JsbsimScriptSet, ASetWithBothAValueAndAFunctionIsRefused) {
   EXPECT_THROW(load_jsbsim_script(write_root("both", run)), ModelError);
 }
 
-TEST(JsbsimScriptSet, RunningEnginesOfTheInitialisationFileAreSetRunningProperties) {
-  const JsbsimScript s = load_jsbsim_script(write_root("running", "", "<running> -1 </running> <running> 1 </running>"));
-  const JsbsimModel& jm = *s.scenario.aircraft->jsbsim;
-  const int all = jm.slot_of("propulsion/set-running"), one = jm.slot_of("propulsion/engine[1]/set-running");
-  ASSERT_GE(all, 0);
-  ASSERT_GE(one, 0);
-  EXPECT_EQ(jm.defaults[static_cast<std::size_t>(all)], 1.0);
-  EXPECT_EQ(jm.defaults[static_cast<std::size_t>(one)], 1.0);
-}
-
 }  // namespace
 }  // namespace fdmkit

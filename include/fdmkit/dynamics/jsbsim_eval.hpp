@@ -18,8 +18,9 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
 // frame of the flight-control system, written into the held property array of x (its discrete
 // state). redo_frame: the frame at t again (a script changed a property after it ran), from the
 // component memory it started with, so that a frame's filters and integrators advance once.
-// trimming: JSBSim's trim status: the flight-control system settles in this one frame (fcs_run's
-// trimming), the engines go to their steady state for the current commands.
+// The frame ends with the engines and tanks (dynamics/jsbsim_propulsion.hpp). trimming: JSBSim's
+// trim status: the flight-control system settles in this one frame (fcs_run's trimming), the
+// engines go to their steady state for the current commands and burn no fuel.
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
                    Workspace& ws, State& x, bool redo_frame = false, bool trimming = false);
 

@@ -27,6 +27,9 @@ struct JsbsimLoadOptions {
   // element's byte offset in `file` (pugixml's offset_debug), so errors name its line.
   struct Function { std::string file; std::ptrdiff_t offset = 0; };
   std::vector<Function> functions;
+  // An initialisation file's <running> engines: numbers, -1 for every engine (started at load as
+  // JSBSim's RunIC starts them).
+  std::vector<int> running;
 };
 
 struct JsbsimAircraft {
