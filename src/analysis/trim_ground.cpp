@@ -147,9 +147,7 @@ TrimResult solve_ground_trim(const AircraftModel& model, const Environment& scen
   double grip = 0.0;
   for (std::size_t i = 0; i < model.gear.size(); ++i) {
     const GearContact& g = model.gear[i];
-    const double b = g.brake == BrakeGroup::Left    ? std::clamp(req.controls[Control::Brake] + req.controls[Control::BrakeLeft], 0.0, 1.0)
-                     : g.brake == BrakeGroup::Right ? std::clamp(req.controls[Control::Brake] + req.controls[Control::BrakeRight], 0.0, 1.0)
-                                                    : 0.0;
+    const double b = brake_fraction(g, req.controls);
     grip += (g.rolling_friction + b * (g.brake_friction - g.rolling_friction)) * ev.gear.normal[i];
   }
   const double push = std::abs((ev.f_thrust_B + ev.f_aero_B).x());

@@ -15,18 +15,16 @@
 #include "fdmkit/dynamics/derivatives.hpp"
 
 namespace fdmkit {
-namespace {
-
-double brake_fraction(BrakeGroup g, const Controls& u) {
-  switch (g) {
+double brake_fraction(const GearContact& g, const Controls& u) {
+  const double common = g.jsbsim_commands ? 0.0 : u[Control::Brake];
+  switch (g.brake) {
     case BrakeGroup::None: return 0.0;
-    case BrakeGroup::Left: return std::clamp(u[Control::Brake] + u[Control::BrakeLeft], 0.0, 1.0);
-    case BrakeGroup::Right: return std::clamp(u[Control::Brake] + u[Control::BrakeRight], 0.0, 1.0);
+    case BrakeGroup::Left: return std::clamp(common + u[Control::BrakeLeft], 0.0, 1.0);
+    case BrakeGroup::Right: return std::clamp(common + u[Control::BrakeRight], 0.0, 1.0);
+    case BrakeGroup::Center: return std::clamp(u[Control::Brake], 0.0, 1.0);
   }
   return 0.0;
 }
-
-}  // namespace
 
 void gear_wrench(const AircraftModel& model, const Mat3& R_NB, double height_agl, const Vec3& v_EB_N,
                  const Vec3& w_EB_B, const Controls& u, GearOutput& out) {
@@ -63,8 +61,9 @@ void gear_wrench(const AircraftModel& model, const Vec3& cg_B, const Mat3& R_NB,
     // Rolling direction: the wheel's heading (body x turned by the steering angle) in the ground plane.
     double steer = 0.0;
     if (g.steerable)
-      steer = std::clamp(u[Control::Steering] + g.rudder_to_steering * u[Control::Rudder], -g.max_steer,
-                         g.max_steer);
+      steer = g.jsbsim_commands ? std::clamp(u[Control::Steering], -1.0, 1.0) * g.max_steer
+                                : std::clamp(u[Control::Steering] + g.rudder_to_steering * u[Control::Rudder], -g.max_steer,
+                                             g.max_steer);
     const Vec3 heading_N = R_NB * Vec3(std::cos(steer), std::sin(steer), 0.0);
     double rx = heading_N.x(), ry = heading_N.y();
     const double len = std::hypot(rx, ry);
@@ -80,7 +79,7 @@ void gear_wrench(const AircraftModel& model, const Vec3& cg_B, const Mat3& R_NB,
     const double sx = -ry, sy = rx;  // side direction, to the right of the rolling direction
     const double v_roll = v_N.x() * rx + v_N.y() * ry;
     const double v_side = v_N.x() * sx + v_N.y() * sy;
-    const double b = brake_fraction(g.brake, u);
+    const double b = brake_fraction(g, u);
     const double mu_roll = g.rolling_friction + b * (g.brake_friction - g.rolling_friction);
     double f_roll = -mu_roll * normal * std::tanh(v_roll / g.friction_speed);
     double f_side = -g.static_friction * normal * std::tanh(v_side / g.friction_speed);

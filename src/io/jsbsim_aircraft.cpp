@@ -199,10 +199,14 @@ struct Reader {
       gc.max_steer = jsb_child_number(f, c, "max_steer", JsbDim::Angle, "DEG", 0.0);
       gc.steerable = gc.max_steer != 0.0;
       const std::string brake = jsb_text(c.child("brake_group"));
+      gc.jsbsim_commands = true;
+      // FGLGear: the braked coefficient is the static one (rolling * (1 - b) + static * b).
+      gc.brake_friction = mu_s;
       if (brake == "LEFT") gc.brake = BrakeGroup::Left;
       else if (brake == "RIGHT") gc.brake = BrakeGroup::Right;
+      else if (brake == "CENTER" || brake == "NOSE" || brake == "TAIL") gc.brake = BrakeGroup::Center;  // FGLGear's mapping
       else if (!brake.empty() && brake != "NONE")
-        unsupported(f, c.child("brake_group"), "brake group '" + brake + "' is not supported yet (LEFT, RIGHT, NONE are)");
+        unsupported(f, c.child("brake_group"), "unknown brake group '" + brake + "' (LEFT, RIGHT, CENTER, NOSE, TAIL, NONE)");
       gc.retractable = c.child("retractable") && jsb_number(f, c.child("retractable"), JsbDim::None, nullptr) != 0.0;
       for (pugi::xml_node k : c.children()) {
         if (k.type() != pugi::node_element) continue;
@@ -467,6 +471,8 @@ struct Reader {
         else fcs_block(f, c);
       } else if (n == "aerodynamics") aerodynamics(f, c);
       else if (n == "output") notice(f, c, "JSBSim output directives are not followed: fdmkit writes its own CSV (fdmkit run --out)");
+      else if (n == "input") notice(f, c, "JSBSim input directives (telnet and socket ports) are not followed: fdmkit takes "
+                                          "controls from UDP (docs/udp-control.md)");
       else unsupported(f, c, "unknown fdm_config element; supported: fileheader, metrics, mass_balance, ground_reactions, "
                              "external_reactions, propulsion, system, autopilot, flight_control, aerodynamics, output");
     }
@@ -494,6 +500,10 @@ struct Reader {
     jm.outputs.left_aileron_pos_rad = slot("fcs/left-aileron-pos-rad");
     jm.outputs.rudder_pos_rad = slot("fcs/rudder-pos-rad");
     jm.outputs.flap_pos_deg = slot("fcs/flap-pos-deg");
+    jm.outputs.left_brake = slot("fcs/left-brake-cmd-norm");
+    jm.outputs.right_brake = slot("fcs/right-brake-cmd-norm");
+    jm.outputs.center_brake = slot("fcs/center-brake-cmd-norm");
+    jm.outputs.steer = slot("fcs/steer-cmd-norm");
     model.aero.uses_alpha_dot = jm.reads_alpha_dot;
     model.jsbsim = std::make_shared<JsbsimModel>(std::move(jm));
     // FGMassBalance: the empty aircraft, the point masses and the tanks' initial contents.

@@ -118,8 +118,13 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
   if (s.start_s != 0.0) jsb_fail(f, run, "a start time other than 0 is not supported yet");
   for (pugi::xml_node c : root.children()) {
     const std::string n = c.name();
+    if (c.type() == pugi::node_element && n == "output") {
+      s.notices.push_back(f.path + ":" + std::to_string(f.line_of(c)) +
+                          ": JSBSim output directives are not followed: fdmkit writes its own CSV (fdmkit run --out)");
+      continue;
+    }
     if (c.type() == pugi::node_element && n != "use" && n != "run" && n != "description")
-      jsb_fail(f, c, "unknown runscript element; supported: use, run, description");
+      jsb_fail(f, c, "unknown runscript element; supported: use, run, description, output (a notice)");
   }
 
   // The script's properties, events and what they read, before the aircraft is compiled.

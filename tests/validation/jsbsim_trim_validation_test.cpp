@@ -44,12 +44,17 @@ struct Band {
   double elevator_rad = 3e-4;  // 2 x 1e-4
 };
 
+// A column at `time`, linear between the two rows around it (the two programs write their 10 Hz
+// rows at slightly different times: JSBSim's accumulate its dt, fdmkit's are whole steps).
 double at(const testing::CsvTable& t, const std::string& col, double time) {
   const auto tt = t.values(t.has("time_s") ? "time_s" : "Time");
   const auto v = t.values(col);
-  for (std::size_t i = 0; i < tt.size(); ++i)
-    if (std::abs(tt[i] - time) < 1e-6) return v[i];
-  ADD_FAILURE() << "no row at t = " << time << " in column " << col;
+  for (std::size_t i = 1; i < tt.size(); ++i)
+    if (tt[i - 1] <= time && time <= tt[i]) {
+      const double w = (time - tt[i - 1]) / (tt[i] - tt[i - 1]);
+      return v[i - 1] + w * (v[i] - v[i - 1]);
+    }
+  ADD_FAILURE() << "no rows around t = " << time << " in column " << col;
   return NAN;
 }
 
@@ -81,14 +86,16 @@ void check(const std::string& script, double row_s, const Band& band = {}) {
   EXPECT_NEAR(at(run, "fcs/elevator-pos-rad", row_s), ref_at("fcs/elevator-pos-rad"), band.elevator_rad) << script;
 }
 
-// The trims' times: the events' conditions (sim-time gt 0.1, gt 1.0, ge 0.5, ge 0) at the script's
-// dt; the rows: the next multiple of 0.1 s.
-TEST(JsbsimTrimValidation, B737CruiseFullTrim) { check("737_cruise", 0.2); }
-TEST(JsbsimTrimValidation, B737SteadyTurnTrim) { check("737_cruise_steady_turn", 0.2); }
+// The trims' times: the events' conditions and delays (737 cruise and turn: sim-time gt 0.1 with a
+// 5 s delay; rudder kick: ge 0; c172_cruise_8K and the doublet: gt 1.0; c1722: ge 0.5) at the
+// script's dt; compared 0.1 to 0.4 s later (the rudder kick before its kick, which starts at
+// 0.1 s; JSBSim writes its t = 0 row before the trim), where the trimmed flight has not yet drifted by more than the bands.
+TEST(JsbsimTrimValidation, B737CruiseFullTrim) { check("737_cruise", 5.5); }
+TEST(JsbsimTrimValidation, B737SteadyTurnTrim) { check("737_cruise_steady_turn", 5.5); }
 TEST(JsbsimTrimValidation, B737RudderKickFullTrim) { check("rudder_kick", 0.1); }
-TEST(JsbsimTrimValidation, C172CruiseAt8000FtFullTrim) { check("c172_cruise_8K", 1.1); }
-TEST(JsbsimTrimValidation, C172LongitudinalTrim) { check("c1722", 0.6); }
-TEST(JsbsimTrimValidation, C172ElevatorDoubletFullTrim) { check("c172_elevator_doublet", 1.1); }
+TEST(JsbsimTrimValidation, C172CruiseAt8000FtFullTrim) { check("c172_cruise_8K", 1.3); }
+TEST(JsbsimTrimValidation, C172LongitudinalTrim) { check("c1722", 0.8); }
+TEST(JsbsimTrimValidation, C172ElevatorDoubletFullTrim) { check("c172_elevator_doublet", 1.3); }
 
 }  // namespace
 }  // namespace fdmkit

@@ -8,6 +8,7 @@
 
 #include "fdmkit/math/rotation.hpp"
 #include "fdmkit/model/aero_model.hpp"
+#include "fdmkit/model/controls.hpp"
 #include "fdmkit/model/daveml_model.hpp"
 #include "fdmkit/model/engine_model.hpp"
 #include "fdmkit/model/jsbsim_model.hpp"
@@ -34,7 +35,8 @@ struct ReferenceGeometry {
 
 // A landing-gear contact point: a spring and damper normal to the ground, tyre friction in the
 // ground plane (see docs/aircraft-format.md, [[gear]], and src/dynamics/gear_wrench.cpp).
-enum class BrakeGroup { None, Left, Right };
+// Center: JSBSim's CENTER, NOSE and TAIL groups (one command, FGFCS's center brake).
+enum class BrakeGroup { None, Left, Right, Center };
 
 struct GearContact {
   std::string name;
@@ -51,7 +53,14 @@ struct GearContact {
   double rudder_to_steering = 0.0; // wheel angle per rudder angle (steering = steering_rad + this * rudder)
   bool retractable = false;        // touches only with gear_frac = 1 (down and locked)
   double friction_speed = 0.05;    // m/s: v_eps of the regularised Coulomb friction tanh(v / v_eps)
+  // JSBSim's contacts: each brake group follows its own command alone (Left: BrakeLeft, Right:
+  // BrakeRight, Center: Brake), and Steering is the normalised command (the wheel turns by
+  // Steering * max_steer). Native contacts: Brake is added to each side, Steering is an angle.
+  bool jsbsim_commands = false;
 };
+
+// The brake fraction (0..1) of a contact's group under the controls.
+double brake_fraction(const GearContact& g, const Controls& u);
 
 // A fuel tank (docs/aircraft-format.md, [[tank]]). Its fuel mass is a state (layout.tank + tank).
 // The fuel is a uniform box of fixed centroid whose density scales with the contents: its own
