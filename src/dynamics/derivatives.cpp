@@ -103,6 +103,7 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
       ug[Control::BrakeRight] = o.right_brake >= 0 ? v[o.right_brake] : 0.0;
       ug[Control::Brake] = o.center_brake >= 0 ? v[o.center_brake] : 0.0;
       ug[Control::Steering] = o.steer >= 0 ? v[o.steer] : 0.0;
+      ug[Control::Gear] = o.gear_pos >= 0 ? v[o.gear_pos] : 1.0;
       gear_wrench(model, ev.mass.cg_B, R_NB, ev.height_agl, ev.v_EB_N, w_EB_B, ug, ev.gear);
     } else {
       gear_wrench(model, ev.mass.cg_B, R_NB, ev.height_agl, ev.v_EB_N, w_EB_B, us, ev.gear);

@@ -504,6 +504,7 @@ struct Reader {
     jm.outputs.right_brake = slot("fcs/right-brake-cmd-norm");
     jm.outputs.center_brake = slot("fcs/center-brake-cmd-norm");
     jm.outputs.steer = slot("fcs/steer-cmd-norm");
+    jm.outputs.gear_pos = slot("gear/gear-pos-norm");
     model.aero.uses_alpha_dot = jm.reads_alpha_dot;
     model.jsbsim = std::make_shared<JsbsimModel>(std::move(jm));
     // FGMassBalance: the empty aircraft, the point masses and the tanks' initial contents.

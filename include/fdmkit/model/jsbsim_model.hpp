@@ -110,6 +110,7 @@ struct JsbsimModel {
     int elevator_pos_rad = -1, left_aileron_pos_rad = -1, rudder_pos_rad = -1, flap_pos_deg = -1;
     // FGFCS's commands the contacts follow (FGLGear reads them directly).
     int left_brake = -1, right_brake = -1, center_brake = -1, steer = -1;
+    int gear_pos = -1;  // gear/gear-pos-norm: a retractable contact touches only when it is 1
   } outputs;
 
   int slot_of(const std::string& property) const;  // -1 if the aircraft has no such property
