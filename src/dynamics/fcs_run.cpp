@@ -295,7 +295,8 @@ double kinematic(const FcsComponent& c, const double* s, double dt, bool trimmin
   const auto& times = c.transition_times_s;
   double input = first_input(s, c);
   if (c.kinematic_scale) input *= det.back();
-  double out = c.output >= 0 ? s[c.output] : 0.0;
+  // FGKinemat starts from its first <output> property's value (gear/gear-pos-norm starts down).
+  double out = !c.extra_outputs.empty() ? s[c.extra_outputs.front()] : c.output >= 0 ? s[c.output] : 0.0;
   input = std::clamp(input, det.front(), det.back());
   if (trimming) return input;  // FGKinemat: in a trim the output is reached in one frame
   double left = dt;

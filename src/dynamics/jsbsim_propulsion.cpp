@@ -249,6 +249,7 @@ double thruster_thrust(const JsbsimEngine& e, const double* v, const JsbEngineAi
   switch (e.thruster) {
     case JsbThrusterKind::Direct: return std::cos(v[e.reverser_rad]) * engine_thrust;
     case JsbThrusterKind::Nozzle: return std::max(0.0, engine_thrust - air.pressure_psf * e.nozzle_area_ft2);
+    case JsbThrusterKind::Propeller: return engine_thrust;  // the propeller's own (jsbsim_piston_propeller_step)
   }
   return engine_thrust;
 }

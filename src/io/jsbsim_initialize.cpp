@@ -17,8 +17,6 @@
 namespace fdmkit {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;  // m/s
-
 // Geodetic latitude of the point with geocentric latitude `gc` at height h above the ellipsoid.
 double geodetic_from_geocentric(double gc, double h, const Ellipsoid& e) {
   double lat = gc;
