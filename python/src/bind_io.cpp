@@ -44,6 +44,21 @@ const char* status_name(StepStatus s) {
   return "?";
 }
 
+// The fields every run's dict has (fdmkit run --json's common part).
+py::dict run_summary_dict(const std::string& label, const std::string& aircraft, const RunSummary& r) {
+  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state: " + r.divergence);
+  py::dict d;
+  d["scenario"] = label;
+  d["aircraft"] = aircraft;
+  d["status"] = step_status_text(r.status);
+  d["end_time_s"] = r.end_time_s;
+  d["steps"] = r.steps;
+  d["rows"] = r.rows;
+  d["csv"] = r.csv_path;
+  d["sidecar"] = r.sidecar_path;
+  return d;
+}
+
 // A JSBSim run script (its events, trims and notices), as `fdmkit run SCRIPT.xml` flies it.
 py::dict run_jsbsim_script_py(const std::string& path, const std::string& out, const std::string& jsbsim_root,
                               const std::vector<std::string>& jsbsim_properties, bool allow_unsupported,
@@ -67,16 +82,7 @@ py::dict run_jsbsim_script_py(const std::string& path, const std::string& out, c
     ro.jsbsim_properties = jsbsim_properties;
     r = run_jsbsim_script(script, ro);
   }
-  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state: " + r.divergence);
-  py::dict d;
-  d["scenario"] = path;
-  d["aircraft"] = script.scenario.aircraft->name;
-  d["status"] = step_status_text(r.status);
-  d["end_time_s"] = r.end_time_s;
-  d["steps"] = r.steps;
-  d["rows"] = r.rows;
-  d["csv"] = r.csv_path;
-  d["sidecar"] = r.sidecar_path;
+  py::dict d = run_summary_dict(path, script.scenario.aircraft->name, r);
   d["notices"] = script.notices;
   d["wall_time_s"] = r.wall_time_s;
   return d;
@@ -113,16 +119,7 @@ py::dict run_scenario_py(py::handle source, const std::string& out, double durat
     py::gil_scoped_release nogil;
     r = run_scenario(s);
   }
-  if (r.status == StepStatus::NonFiniteState) throw RunError("the simulation produced a non-finite state: " + r.divergence);
-  py::dict d;
-  d["scenario"] = label;
-  d["aircraft"] = s.aircraft->name;
-  d["status"] = step_status_text(r.status);
-  d["end_time_s"] = r.end_time_s;
-  d["steps"] = r.steps;
-  d["rows"] = r.rows;
-  d["csv"] = r.csv_path;
-  d["sidecar"] = r.sidecar_path;
+  py::dict d = run_summary_dict(label, s.aircraft->name, r);
   d["final_lat_deg"] = r.final_position.lat * units::kRadToDeg;
   d["final_lon_deg"] = r.final_position.lon * units::kRadToDeg;
   d["final_alt_msl_m"] = r.final_position.alt;
