@@ -94,20 +94,10 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
 
   if (!model.gear.empty()) {
     const Vec3 w_EB_B = x.w_IB_B() - R_BI * omega_IE_I;
-    if (model.jsbsim) {
-      // A JSBSim aircraft's contacts follow its FCS's brake and steering commands (held properties).
-      const JsbsimModel::Outputs& o = model.jsbsim->outputs;
-      const double* v = x.d.data() + model.layout.jsbsim_properties;
-      Controls ug = us;
-      ug[Control::BrakeLeft] = o.left_brake >= 0 ? v[o.left_brake] : 0.0;
-      ug[Control::BrakeRight] = o.right_brake >= 0 ? v[o.right_brake] : 0.0;
-      ug[Control::Brake] = o.center_brake >= 0 ? v[o.center_brake] : 0.0;
-      ug[Control::Steering] = o.steer >= 0 ? v[o.steer] : 0.0;
-      ug[Control::Gear] = o.gear_pos >= 0 ? v[o.gear_pos] : 1.0;
-      gear_wrench(model, ev.mass.cg_B, R_NB, ev.height_agl, ev.v_EB_N, w_EB_B, ug, ev.gear);
-    } else {
-      gear_wrench(model, ev.mass.cg_B, R_NB, ev.height_agl, ev.v_EB_N, w_EB_B, us, ev.gear);
-    }
+    // A JSBSim aircraft's contacts follow its FCS's brake, steering and gear commands instead.
+    Controls jsbsim_u;
+    const Controls& gear_u = model.jsbsim ? (jsbsim_u = jsbsim_contact_controls(model, x, us)) : us;
+    gear_wrench(model, ev.mass.cg_B, R_NB, ev.height_agl, ev.v_EB_N, w_EB_B, gear_u, ev.gear);
   }
   ev.gravitation_I = env.earth.gravitation_I(r_I, t, ev.geodetic);
   idot_w = Vec3::Zero();

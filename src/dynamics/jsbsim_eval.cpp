@@ -316,6 +316,19 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
   }
 }
 
+Controls jsbsim_contact_controls(const AircraftModel& model, const State& x, const Controls& u) {
+  const JsbsimModel::Outputs& o = model.jsbsim->outputs;
+  const double* v = jsbsim_properties(model, x);
+  auto prop = [v](int slot, double absent) { return slot >= 0 ? v[slot] : absent; };
+  Controls c = u;
+  c[Control::BrakeLeft] = prop(o.left_brake, 0.0);
+  c[Control::BrakeRight] = prop(o.right_brake, 0.0);
+  c[Control::Brake] = prop(o.center_brake, 0.0);
+  c[Control::Steering] = prop(o.steer, 0.0);
+  c[Control::Gear] = prop(o.gear_pos, 1.0);
+  return c;
+}
+
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
                    Workspace& ws, State& x, bool redo_frame, bool trimming) {
   const JsbsimModel& jm = *model.jsbsim;

@@ -24,6 +24,11 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
 void jsbsim_sample(const AircraftModel& model, const Environment& env, const Controls& u, double t,
                    Workspace& ws, State& x, bool redo_frame = false, bool trimming = false);
 
+// The controls a JSBSim aircraft's contacts follow: `u` with the brakes, steering and gear
+// position taken from its held FCS commands (fcs/*-brake-cmd-norm, fcs/steer-cmd-norm,
+// gear/gear-pos-norm; GearContact::jsbsim_commands says how the contacts read them).
+Controls jsbsim_contact_controls(const AircraftModel& model, const State& x, const Controls& u);
+
 // A JSBSim built-in property of an evaluated instant (ev from evaluate() of x at t), in its unit.
 double jsbsim_builtin_value(JsbSource source, int index, const AircraftModel& model, const EarthModel& earth,
                             const State& x, const Evaluation& ev, double t);
