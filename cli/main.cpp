@@ -109,7 +109,10 @@ int main(int argc, char** argv) {
     return e.get_exit_code();  // a Python module's own status; it has printed its message
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    if (!(dynamic_cast<const CLI::ExtrasError*>(&e) && explain_extras(app))) print_parse_error(e);
+    // An unknown flag is the cause of the error even when CLI11 first finds a required one
+    // missing (`--otu x` for `--out x`): name it rather than the flag it stood for.
+    const bool extras_first = dynamic_cast<const CLI::ExtrasError*>(&e) || dynamic_cast<const CLI::RequiredError*>(&e);
+    if (!(extras_first && explain_extras(app))) print_parse_error(e);
     return kBadInput;
   } catch (const fdmkit::ModelError& e) {
     std::cerr << "fdmkit: error: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 """Keyword arguments with any unit the files accept (`tas_kt=48`, `alt_msl_ft=5000`), turned into
 the SI keyword a native function takes; an unknown keyword is named with the nearest known one."""
 import difflib
+import re
 
 
 def _factors():
@@ -46,5 +47,14 @@ def check_known(function, kwargs, known, quantities):
         if key not in known:
             near = difflib.get_close_matches(key, list(known) + variants, n=1)
             raise TypeError(f"{function}(): unknown keyword '{key}'" + (f"; did you mean '{near[0]}'?" if near else "")
-                            + "; it takes: " + ", ".join(known) + " (speeds, lengths and angles in any unit the "
-                            "files take: tas_kt, alt_msl_ft, ...)")
+                            + "; it takes: " + ", ".join(known)
+                            + (" (speeds, lengths and angles in any unit the files take: tas_kt, alt_msl_ft, ...)"
+                               if quantities else ""))
+
+
+def signature_keywords(native_function):
+    """The keyword names of a pybind11 function, read from the signature line its docstring opens
+    with (the binding code is the one place they are written)."""
+    first = (native_function.__doc__ or "").splitlines()[0] if native_function.__doc__ else ""
+    inside = first[first.find("(") + 1:first.rfind(")")]
+    return [m.group(1) for m in re.finditer(r"(?:^|,\s*)(\w+)\s*:", inside)]

@@ -42,6 +42,11 @@ class BatchResult:
 
 def simulate_batch(scenario, initial_states=None, controls=None, **options):
     from . import native
+    from . import _keywords
+    # A misspelt keyword is named, with the nearest one, instead of pybind11's signature dump.
+    known = [k for k in _keywords.signature_keywords(native().simulate_batch)
+             if k not in ("scenario", "initial_states", "controls")]
+    _keywords.check_known("simulate_batch", options, known, {})
     return BatchResult(**native().simulate_batch(scenario, initial_states, controls, **options))
 
 

@@ -89,6 +89,11 @@ def test_batch_channel_and_rate_errors_come_before_any_step(fm):
         fm.simulate_batch(CRUISE, n=2, steps=10 ** 9, record_every_s=1.5 * dt)
     with pytest.raises(ValueError, match="record_every or record_every_s, not both"):
         fm.simulate_batch(CRUISE, n=2, steps=1, record_every=2, record_every_s=2 * dt)
+    with pytest.raises(ValueError, match=r"record_every_s.*expected a time > 0 s"):
+        fm.simulate_batch(CRUISE, n=2, steps=1, record_every_s=-0.2)
+    # A misspelt keyword is named with the one meant, not pybind11's whole signature.
+    with pytest.raises(TypeError, match=r"unknown keyword 'chanels'; did you mean 'channels'\?"):
+        fm.simulate_batch(CRUISE, n=2, steps=1, chanels=["time_s"])
 
 
 def test_stopped_runs_end_with_nan_and_their_status(fm):

@@ -77,8 +77,11 @@ int record_stride(const BatchOptions& o, double dt_s) {
     return o.record_every;
   }
   if (o.record_every != 1) throw ModelError("", 0, "record_every_s", "give record_every or record_every_s, not both");
+  if (!(o.record_every_s > 0.0) || !std::isfinite(o.record_every_s))
+    throw ModelError("", 0, "record_every_s", fmt::format("expected a time > 0 s (a whole number of steps of dt_s = {:g} s), got {:g} s",
+                                                          dt_s, o.record_every_s));
   const double k = std::round(o.record_every_s / dt_s);
-  if (!(o.record_every_s > 0.0) || !std::isfinite(o.record_every_s) || k < 1.0 || k > 1e9 ||
+  if (k < 1.0 || k > 1e9 ||
       std::abs(k * dt_s - o.record_every_s) > 1e-9 * o.record_every_s)
     throw ModelError("", 0, "record_every_s", fmt::format("expected a whole number of steps of dt_s = {:g} s, got {:g} s",
                                                           dt_s, o.record_every_s));

@@ -55,6 +55,11 @@ TEST(Cli, AMisspeltFlagIsNamedWithTheFlagMeant) {
   EXPECT_NE(sub.err.find("unknown option '--wieght-n' for fdmkit perf stall; did you mean '--weight-n'?"),
             std::string::npos)
       << sub.err;
+  // A misspelt required flag: before, "--out is required", which hid the typo.
+  const Result req = run_cli("import dave-ml aircraft/f16/aero.toml --otu x.toml");
+  EXPECT_EQ(req.status, 2);
+  EXPECT_EQ(req.err, "fdmkit: error: unknown option '--otu' for fdmkit import dave-ml; did you mean '--out'? "
+                     "(see fdmkit import dave-ml --help)\n");
 }
 
 TEST(Cli, UnknownCommandNamesTheCommands) {
