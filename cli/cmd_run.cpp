@@ -75,6 +75,9 @@ void add_summary(nlohmann::json& j, const RunSummary& r) {
   j["final_alt_msl_m"] = r.final_position.alt;
   j["final_tas_mps"] = r.final_tas_mps;
   if (r.field) j.update(field_report_to_json(*r.field));  // "takeoff", "landing"
+  if (r.stop_crossing_time_s >= 0.0)
+    j["stop_crossing"] = {{"time_s", r.stop_crossing_time_s}, {"sink_rate_mps", r.final_sink_rate_mps},
+                          {"ground_speed_mps", r.final_ground_speed_mps}};
 }
 
 // fdmkit run SCRIPT.xml: a JSBSim run script, flown with fdmkit's engine.
@@ -218,6 +221,10 @@ void run_command(const RunArgs& a) {
       std::cout << fmt::format("  final: lat {:.6f} deg, lon {:.6f} deg, alt {:.2f} m, TAS {:.2f} m/s\n",
                                r.final_position.lat * units::kRadToDeg, r.final_position.lon * units::kRadToDeg,
                                r.final_position.alt, r.final_tas_mps);
+    if (r.stop_crossing_time_s >= 0.0)
+      std::cout << fmt::format("  {} at t = {:.3f} s (within the last step), sinking at {:.2f} m/s, {:.2f} m/s over the ground\n",
+                               r.status == StepStatus::GroundContact ? "reached the ground" : "crossed the stop altitude",
+                               r.stop_crossing_time_s, r.final_sink_rate_mps, r.final_ground_speed_mps);
     for (int c = 0; c < kControlCount; ++c) {
       const auto k = std::size_t(c);
       if (r.saturated_s[k] <= 0.0) continue;

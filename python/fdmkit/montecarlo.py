@@ -37,7 +37,7 @@ import numpy as np
 from . import dispersions as _disp
 
 DEFAULT_METRICS = ("time_s", "x_north_m", "y_east_m", "alt_msl_m", "lat_deg", "lon_deg", "tas_mps")
-STATUS_NAMES = ("ok", "non_finite_state", "below_stop_altitude")
+STATUS_NAMES = ("ok", "non_finite_state", "below_stop_altitude", "ground_contact")
 
 
 @dataclass

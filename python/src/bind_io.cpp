@@ -40,6 +40,7 @@ const char* status_name(StepStatus s) {
     case StepStatus::Ok: return "ok";
     case StepStatus::NonFiniteState: return "non_finite_state";
     case StepStatus::BelowStopAltitude: return "below_stop_altitude";
+    case StepStatus::GroundContact: return "ground_contact";
   }
   return "?";
 }
@@ -281,7 +282,8 @@ void bind_io(py::module_& m) {
   py::enum_<StepStatus>(m, "StepStatus", "Why a step or run ended.")
       .value("ok", StepStatus::Ok)
       .value("non_finite_state", StepStatus::NonFiniteState)
-      .value("below_stop_altitude", StepStatus::BelowStopAltitude);
+      .value("below_stop_altitude", StepStatus::BelowStopAltitude)
+      .value("ground_contact", StepStatus::GroundContact);
   m.def("status_text", [](StepStatus s) { return std::string(step_status_text(s)); },
         "The CLI's text for a StepStatus ('completed', 'stopped: ...').");
   m.def("status_name", [](StepStatus s) { return std::string(status_name(s)); });

@@ -196,3 +196,17 @@ def test_vecenv_reset_seed_reproduces_the_gusts(fm):
     assert np.array_equal(a, roll(1))
     assert not np.array_equal(a, roll(2))
     assert len(set(a[:, 0])) == 3  # each aircraft in its own gusts
+
+
+def test_without_gear_or_stop_the_ground_ends_the_run(fm, tmp_path):
+    # The same launch with its [stop] removed: the point mass has no gear, so the ground (0 m)
+    # ends each flight at the step after t = 2 v sin(theta) / g, as the stop altitude did.
+    text = open(BALLISTIC).read().replace("[stop]\nbelow_alt_msl_m = 0.0\n", "")
+    text = text.replace('"../aircraft/', '"' + str(ROOT / "aircraft") + '/').replace("out/ballistic_flat.csv", str(tmp_path / "b.csv"))
+    path = tmp_path / "no_stop.toml"
+    path.write_text(text)
+    sc = fm.load_scenario(str(path))
+    r = fm.simulate_batch(sc, n=1, steps=2000, channels=["time_s", "alt_msl_m"])
+    assert int(r.status[0]) == int(fm.StepStatus.ground_contact)
+    flight = 2 * 50.0 * np.sin(np.radians(45.0)) / 9.80665
+    assert r.steps[0] == int(np.floor(flight / sc.dt_s)) + 1

@@ -22,6 +22,7 @@ const char* step_status_text(StepStatus s) {
     case StepStatus::Ok: return "completed";
     case StepStatus::NonFiniteState: return "stopped: the state became non-finite";
     case StepStatus::BelowStopAltitude: return "stopped: below the stop altitude (ground)";
+    case StepStatus::GroundContact: return "stopped: reached the ground (the aircraft has no landing gear)";
   }
   return "?";
 }
@@ -59,6 +60,9 @@ void write_sidecar(const Scenario& s, const RunSummary& r, const std::string& pa
     if (r.suggested_dt_s > 0.0) j["suggested_dt_s"] = r.suggested_dt_s;
   }
   if (r.field) j.update(field_report_to_json(*r.field));  // "takeoff", "landing"
+  if (r.stop_crossing_time_s >= 0.0)
+    j["stop_crossing"] = {{"time_s", r.stop_crossing_time_s}, {"sink_rate_mps", r.final_sink_rate_mps},
+                          {"ground_speed_mps", r.final_ground_speed_mps}};
   if (s.sensors) j["sensors_seed"] = s.sensors->seed;
   if (s.trim) j["trim"] = trim_to_json(*s.trim);  // the trimmed start, to reproduce the run
   std::ofstream out(path);
@@ -103,6 +107,9 @@ RunSummary run_scenario(const Scenario& s) {
     r.final_position = evf.geodetic;
     r.final_tas_mps = evf.air.tas;
     r.last_finite_time_s = r.end_time_s;
+    r.stop_crossing_time_s = sim.stop_crossing_time_s();
+    r.final_sink_rate_mps = evf.v_EB_N.z();
+    r.final_ground_speed_mps = std::hypot(evf.v_EB_N.x(), evf.v_EB_N.y());
   } else {
     // The final values are those of the last finite state, and the report says why it diverged.
     const DivergenceReport d = diagnose_divergence(sim);

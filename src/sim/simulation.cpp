@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fdmkit {
 
@@ -108,6 +109,11 @@ Simulation::Simulation(const Scenario& s)
     before_ = initial_;
   }
   check_failures();
+  // No gear to hold it up: unless a [stop] altitude is given, the ground ends the run (a start
+  // below the ground plane, with no ground given, keeps flying as before).
+  stop_at_ground_ = model_->gear.empty() && stop_alt_ <= -1e29 &&
+                    env_.earth.geodetic(state_.r_I(), 0.0).alt >= ground_alt_;
+  rearm_stop();
   count_saturation_.fill(true);
   if (model_->fcs)
     for (const FcsControlBinding& b : model_->fcs->commands) count_saturation_[static_cast<std::size_t>(b.control)] = false;
@@ -253,6 +259,12 @@ void Simulation::set_state(const State& x) {
   integrator_.reset();
   clear_checkpoints();
   take_checkpoints();
+  rearm_stop();
+}
+
+void Simulation::rearm_stop() {
+  stop_crossing_time_s_ = -1.0;
+  if (stop_alt_ > -1e29 || stop_at_ground_) last_alt_ = env_.earth.geodetic(state_.r_I(), time()).alt;
 }
 
 SimulationSnapshot Simulation::save() const {
@@ -288,6 +300,7 @@ void Simulation::reset() {
   take_checkpoints();
   if (turbulence_) turbulence_state_ = turbulence_->initial_state(turbulence_stream_);
   check_failures();
+  rearm_stop();
 }
 
 StepStatus Simulation::step() {
@@ -327,9 +340,23 @@ StepStatus Simulation::step() {
   // A JSBSim aircraft's flight-control functions run once per step on its held properties.
   if (model.jsbsim) jsbsim_sample(model, env_, inputs_.at(time(), base_controls_), time(), scratch_, state_);
   check_failures();
-  if (stop_alt_ > -1e29) {
-    const Geodetic g = env_.earth.geodetic(state_.r_I(), time());
-    if (g.alt < stop_alt_) return StepStatus::BelowStopAltitude;
+  if (stop_alt_ > -1e29 || stop_at_ground_) {
+    const double floor = stop_alt_ > -1e29 ? stop_alt_ : ground_alt_;
+    // On a round Earth the height above the ellipsoid is at least |r| - a: far above the floor,
+    // that bound answers without the geodetic conversion (the previous height is then unknown,
+    // which a 1 km margin makes harmless: no step falls that far).
+    if (env_.earth.shape != EarthShape::Flat && state_.r_I().norm() - env_.earth.ellipsoid.a > floor + 1000.0) {
+      last_alt_ = std::numeric_limits<double>::quiet_NaN();
+      return StepStatus::Ok;
+    }
+    const double alt = env_.earth.geodetic(state_.r_I(), time()).alt;
+    const double prev = last_alt_;
+    last_alt_ = alt;
+    if (alt < floor) {
+      const double f = std::isfinite(prev) && prev > alt ? std::clamp((prev - floor) / (prev - alt), 0.0, 1.0) : 1.0;
+      stop_crossing_time_s_ = time() - (1.0 - f) * dt_;
+      return stop_alt_ > -1e29 ? StepStatus::BelowStopAltitude : StepStatus::GroundContact;
+    }
   }
   return StepStatus::Ok;
 }

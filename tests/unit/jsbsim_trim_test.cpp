@@ -221,6 +221,7 @@ TEST(JsbsimTrim, TrimmedStateStaysTrimmedWhenFlown) {
   sc.duration = 1.0;
   sc.initial.position = {0.0, 0.0, 0.0};
   sc.initial.v_EB_N = Vec3(60.0, 0.0, 0.0);
+  sc.stop_below_alt_msl = -1000.0;  // level at sea level, contactless: the ground would end the run
   Simulation sim(sc);
   sim.set_state(r.state);
   for (int k = 0; k < 120; ++k) ASSERT_EQ(sim.step(), StepStatus::Ok);

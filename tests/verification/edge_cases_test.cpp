@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -160,7 +161,14 @@ TEST(EdgeCases, DroppedFromRestFallsFreelyAtFirstAndStaysFinite) {
     ASSERT_EQ(sim.step(), StepStatus::Ok) << path;
     // After one step the airspeed is ~0.1 m/s: the air forces are ~1e-4 of the weight.
     EXPECT_NEAR(-sim.state().r_I().z(), 1000.0 - 0.5 * kG * s.dt * s.dt, 1e-6) << path;
-    EXPECT_EQ(run_checked(sim, 20.0, path), StepStatus::Ok) << path;
+    // A body with no gear that falls the 1000 m within the 20 s ends its run at the ground.
+    const StepStatus st = run_checked(sim, 20.0, path);
+    if (st == StepStatus::GroundContact) {
+      EXPECT_TRUE(s.aircraft->gear.empty()) << path;
+      EXPECT_LE(-sim.state().r_I().z(), 0.0) << path;
+    } else {
+      EXPECT_EQ(st, StepStatus::Ok) << path;
+    }
     EXPECT_TRUE(sim.state().all_finite()) << path;
   }
 }
@@ -266,12 +274,13 @@ TEST(EdgeCases, VerticalClimbAndDiveWithTheFullModel) {
 
 // ---- ground impact ----
 
-std::string drop_scenario(const std::string& aircraft, const std::string& earth, bool stop) {
+// A drop from 100 m; `stop_alt_m` (if given) is the [stop] altitude.
+std::string drop_scenario(const std::string& aircraft, const std::string& earth, std::optional<double> stop_alt_m) {
   std::string s = "name = \"drop\"\naircraft = \"" + aircraft + "\"\nduration_s = 600.0\ndt_s = 0.01\n" +
                   "integrator = \"rk4\"\n\n[environment]\nearth = \"" + earth + "\"\n";
   s += (earth == "flat") ? "gravity = \"constant\"\n" : "gravity = \"j2\"\n";
   s += "\n[initial]\nlat_deg = 10.0\nlon_deg = 20.0\nalt_msl_m = 100.0\nv_ned_mps = [0.0, 0.0, 0.0]\n";
-  if (stop) s += "\n[stop]\nbelow_alt_msl_m = 0.0\n";
+  if (stop_alt_m) s += "\n[stop]\nbelow_alt_msl_m = " + std::to_string(*stop_alt_m) + "\n";
   return s;
 }
 
@@ -280,7 +289,7 @@ TEST(EdgeCases, GroundImpactStopsCleanly) {
   testing::TempDir dir("ground_impact");
   for (const auto& path : bundled_aircraft()) {
     for (const std::string earth : {"flat", "wgs84"}) {
-      const std::string file = dir.write("drop.toml", drop_scenario(path, earth, true));
+      const std::string file = dir.write("drop.toml", drop_scenario(path, earth, 0.0));
       Scenario s = load_scenario(file);
       s.output.file = dir.file("drop.csv");
       s.output.rate_hz = 1.0 / s.dt;  // every step, so the last row is the final state
@@ -308,13 +317,46 @@ TEST(EdgeCases, GroundImpactStopsCleanly) {
   }
 }
 
+// Without landing gear and without a [stop], the ground (environment.ground_alt_msl, 0 m here)
+// ends the run: it is not flown on below the ground and called completed. The crossing time is
+// interpolated within the step; a dragless body in uniform gravity hits at sqrt(2 h / g).
+TEST(EdgeCases, WithoutGearTheGroundEndsTheRun) {
+  ScopedFpTraps traps;
+  testing::TempDir dir("ground_ends");
+  int gearless = 0;
+  for (const auto& path : bundled_aircraft()) {
+    for (const std::string earth : {"flat", "wgs84"}) {
+      Scenario s = load_scenario(dir.write("drop.toml", drop_scenario(path, earth, std::nullopt)));
+      const RunSummary r = run_scenario(s);
+      const std::string what = path + " " + earth;
+      if (!s.aircraft->gear.empty()) {
+        EXPECT_NE(r.status, StepStatus::GroundContact) << what;  // the gear holds it up
+        continue;
+      }
+      ++gearless;
+      ASSERT_EQ(r.status, StepStatus::GroundContact) << what;
+      EXPECT_LE(r.final_position.alt, 0.0) << what;
+      EXPECT_GT(r.stop_crossing_time_s, r.end_time_s - s.dt) << what;
+      EXPECT_LE(r.stop_crossing_time_s, r.end_time_s) << what;
+      EXPECT_GT(r.final_sink_rate_mps, 0.0) << what;
+      if (path.find("dragless") != std::string::npos && earth == "flat") {
+        // Linear interpolation of the quadratic fall within one step: error <= g dt^2 / (8 v).
+        const double t_hit = std::sqrt(2.0 * 100.0 / kG);
+        EXPECT_NEAR(r.stop_crossing_time_s, t_hit, kG * s.dt * s.dt / (8.0 * kG * t_hit) + 1e-9) << what;
+        EXPECT_NEAR(r.final_sink_rate_mps, kG * r.end_time_s, 1e-6) << what;
+      }
+    }
+  }
+  EXPECT_GE(gearless, 4);  // the NESC bodies, the point mass, the Aerosonde
+}
+
 // JSBSim's cannonball reaches a NaN quaternion once it has gone through the ground; here a body
-// that is not stopped falls on through the clamped atmosphere and every value stays finite.
-TEST(EdgeCases, FallingThroughTheGroundWithoutAStopStaysFinite) {
+// given a stop far below the ground falls on through the clamped atmosphere and every value stays finite.
+TEST(EdgeCases, FallingThroughTheGroundStaysFinite) {
   ScopedFpTraps traps;
   testing::TempDir dir("no_stop");
   for (const auto& path : bundled_aircraft()) {
-    Scenario s = load_scenario(dir.write("drop.toml", drop_scenario(path, "flat", false)));
+    Scenario s = load_scenario(dir.write("drop.toml", drop_scenario(path, "flat", -1.0e6)));
     Simulation sim(s);
     EXPECT_EQ(run_checked(sim, 90.0, path), StepStatus::Ok) << path;
     // Bodies without lift end well below the atmosphere's lowest level (-5 km).

@@ -21,6 +21,10 @@ struct RunSummary {
   std::string created_directory;  // made for the CSV because it did not exist ("" otherwise)
   Geodetic final_position{};
   double final_tas_mps = 0.0;
+  // A run ended by the stop altitude or the ground: when it was crossed (interpolated within the
+  // step; -1 otherwise) and how fast the aircraft was then sinking and moving over the ground.
+  double stop_crossing_time_s = -1.0;
+  double final_sink_rate_mps = 0.0, final_ground_speed_mps = 0.0;
   std::uint64_t clamped_lookups = 0;
   // Seconds each control channel was held at a limit (Simulation::saturated_steps x dt), per channel.
   std::array<double, kControlCount> saturated_s{};

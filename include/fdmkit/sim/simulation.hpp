@@ -20,7 +20,9 @@ class FcsSampler;  // sim/fcs_sampler.hpp
 // conforms it to its model's layout).
 State initial_state(const EarthModel& earth, const InitialCondition& ic);
 
-enum class StepStatus { Ok, NonFiniteState, BelowStopAltitude };
+// GroundContact: an aircraft with no landing gear reached the ground (Scenario::ground_alt_msl);
+// there is nothing to hold it up, so the run ends there rather than flying on below the ground.
+enum class StepStatus { Ok, NonFiniteState, BelowStopAltitude, GroundContact };
 
 // Everything needed to continue a run exactly: the state (continuous and discrete), the step count
 // and the turbulence filters with their random stream. (Adams-Bashforth history restarts on
@@ -43,6 +45,9 @@ class Simulation {
 
   double time() const { return static_cast<double>(steps_) * dt_; }
   std::int64_t steps() const { return steps_; }
+  // After a BelowStopAltitude or GroundContact step: the time the altitude crossed the stop (or
+  // the ground), interpolated linearly within the step; -1 before.
+  double stop_crossing_time_s() const { return stop_crossing_time_s_; }
   double dt() const { return dt_; }
   const State& state() const { return state_; }
   // A state of this model's layout (State(model().layout) or one taken from state()); a state of
@@ -139,6 +144,11 @@ class Simulation {
   double dt_;
   double stop_alt_;
   double ground_alt_;
+  // Without landing gear (and without a [stop] altitude) the ground ends the run.
+  bool stop_at_ground_ = false;
+  double last_alt_ = 0.0;                 // the altitude checked after the previous step, m
+  double stop_crossing_time_s_ = -1.0;    // when the stop or ground altitude was crossed (-1: not)
+  void rearm_stop();                      // after the state jumps: the altitude to interpolate from
   std::int64_t steps_ = 0;
   std::optional<TurbulenceModel> turbulence_;
   std::uint64_t turbulence_stream_ = 0;
