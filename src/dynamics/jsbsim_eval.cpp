@@ -43,33 +43,6 @@ double calibrated_airspeed(double mach, double pressure) {
   return a0 * 0.5 * (lo + hi);
 }
 
-// The US 1976 standard atmosphere's geometric altitude of a density (JSBSim's density altitude,
-// FGStandardAtmosphere::CalculateDensityAltitude): the barometric formula solved for the height
-// in the layer that holds the density. Layer bases (geopotential m) and lapse rates (K/m).
-double density_altitude_m(double rho) {
-  static const double kBase[] = {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0};
-  static const double kLapse[] = {-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002};
-  struct Layer { double T, rho; };
-  static const auto layers = [] {
-    std::array<Layer, 7> l{};
-    const Atmosphere std_atm;
-    for (int i = 0; i < 7; ++i) {
-      const AtmosphereSample a = std_atm.at_geopotential(kBase[i]);
-      l[static_cast<std::size_t>(i)] = {a.temperature, a.density};
-    }
-    return l;
-  }();
-  if (!(rho > 0.0)) return us1976::kMaxGeometricAltitude;
-  int b = 0;
-  while (b < 6 && rho < layers[static_cast<std::size_t>(b) + 1].rho) ++b;
-  const double R = us1976::kGasConstant / us1976::kMolarMass, g0 = us1976::kG0;
-  const Layer& L = layers[static_cast<std::size_t>(b)];
-  const double lapse = kLapse[b];
-  const double h = lapse != 0.0 ? kBase[b] + (L.T / lapse) * (std::pow(rho / L.rho, -1.0 / (1.0 + g0 / (R * lapse))) - 1.0)
-                                 : kBase[b] - R * L.T / g0 * std::log(rho / L.rho);
-  return geopotential_to_geometric(h);
-}
-
 struct Instant;
 double instant_mass(const Instant& in);
 

@@ -71,6 +71,19 @@ double molecular_weight_ratio(double z_m) {
 double geometric_to_geopotential(double z_m) { return kEarthRadius * z_m / (kEarthRadius + z_m); }
 double geopotential_to_geometric(double h_m) { return kEarthRadius * h_m / (kEarthRadius - h_m); }
 
+double density_altitude_m(double rho) {
+  if (!(rho > 0.0)) return kMaxGeometricAltitude;
+  constexpr double R = kGasConstant / kMolarMass;
+  const auto& b = bases();
+  std::size_t i = 0;  // the layer whose base density is at or above rho (the first also below 0 m)
+  while (i + 1 < kLayers.size() && rho < b[i + 1].p / (R * b[i + 1].T)) ++i;
+  const double T = b[i].T, rho_base = b[i].p / (R * T), L = kLayers[i].lapse;
+  // rho / rho_b = (T / T_b)^-(1 + g0 / (R L)) with T = T_b + L (h - h_b); isothermal: exp(-g0 dh / (R T)).
+  const double h = L != 0.0 ? kLayers[i].h_base + (T / L) * (std::pow(rho / rho_base, -1.0 / (1.0 + kG0 / (R * L))) - 1.0)
+                            : kLayers[i].h_base - R * T / kG0 * std::log(rho / rho_base);
+  return std::min(geopotential_to_geometric(h), kMaxGeometricAltitude);
+}
+
 Atmosphere::Atmosphere(double sea_level_temperature_offset_k, double sea_level_pressure_pa)
     : dT_(sea_level_temperature_offset_k), p0_(sea_level_pressure_pa) {}
 

@@ -34,6 +34,20 @@ TEST(Atmosphere, MatchesPublishedTable) {
   }
 }
 
+// The density altitude of each printed density is the row's altitude. The table's densities have
+// five figures (a relative rounding of up to 5e-5 of the last digit's place), and a relative
+// density error e moves the height by about e times the density scale height (< 10 km here).
+TEST(Atmosphere, DensityAltitudeOfThePrintedDensities) {
+  for (const Row& r : kTable) {
+    if (r.z_m >= 86000.0) continue;  // the top: 4 figures, and the function's ceiling
+    const double scale_height_m = 10000.0;
+    const double rounding = 0.5 * std::pow(10.0, std::floor(std::log10(r.rho)) - 4.0) / r.rho;
+    EXPECT_NEAR(density_altitude_m(r.rho), r.z_m, rounding * scale_height_m + 1e-6) << r.z_m;
+  }
+  EXPECT_EQ(density_altitude_m(0.0), us1976::kMaxGeometricAltitude);
+  EXPECT_EQ(density_altitude_m(std::nan("")), us1976::kMaxGeometricAltitude);
+}
+
 TEST(Atmosphere, SeaLevelDerivedValues) {
   const auto s = Atmosphere().at_geometric(0.0);
   EXPECT_NEAR(s.sound_speed, 340.294, 1e-3);      // Table I

@@ -30,6 +30,11 @@ inline constexpr double kMinGeometricAltitude = -5000.0;
 double geometric_to_geopotential(double z_m);
 double geopotential_to_geometric(double h_m);
 
+// Density altitude: the geometric altitude at which the standard day's density is `density_kgpm3`
+// (the barometric formula solved for the height in the layer that holds the density; JSBSim's
+// atmosphere/density-altitude). Above the standard's 86 km top, or for no density, 86 km.
+double density_altitude_m(double density_kgpm3);
+
 class Atmosphere {
  public:
   // A non-standard day: the temperature profile is shifted by `sea_level_temperature_offset_k`
