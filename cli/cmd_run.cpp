@@ -19,6 +19,9 @@
 #include "fdmkit/math/units.hpp"
 #include "fdmkit/run/realtime_run.hpp"
 #include "fdmkit/run/run.hpp"
+#ifdef FDMKIT_WEB_DIR
+#include "view/live_view.hpp"  // built with cpp-httplib only
+#endif
 
 namespace fdmkit::cli {
 namespace {
@@ -34,6 +37,7 @@ struct RunArgs {
   double time_scale = 1.0;
   double frame_rate_hz = 60.0;
   std::string flightgear;
+  std::string view;
   int control_port = -1;
   bool lockstep = false;
   std::string jsbsim_root;
@@ -126,7 +130,21 @@ void realtime_command(const RunArgs& a, const Scenario& s) {
   opt.control_port = a.control_port;
   opt.lockstep = a.lockstep;
   if (a.lockstep && a.control_port < 0) throw ModelError("", 0, "--lockstep", "needs --control-port");
-  const RealtimeSummary r = run_realtime(s, opt);
+  RealtimeSummary r;
+  if (!a.view.empty()) {
+#ifdef FDMKIT_WEB_DIR
+    nlohmann::json about;
+    about["scenario"] = s.name;
+    about["scenario_file"] = a.scenario;
+    about["aircraft"] = s.aircraft->name;
+    about["csv"] = s.output.file;
+    r = view::run_with_view(s, opt, a.view, about);
+#else
+    throw ModelError("", 0, "--view", "this fdmkit was built without cpp-httplib (apt-get install libcpp-httplib-dev), so it has no live view");
+#endif
+  } else {
+    r = run_realtime(s, opt);
+  }
   nlohmann::json j;
   j["scenario"] = a.scenario;
   j["status"] = step_status_text(r.status);
@@ -145,6 +163,11 @@ void realtime_command(const RunArgs& a, const Scenario& s) {
   j["lockstep_timed_out"] = r.lockstep_timed_out;
   j["csv"] = s.output.file;
   j["rows"] = r.rows;
+  if (!a.view.empty()) {
+    j["live_frames"] = r.live_frames;
+    j["live_frames_dropped"] = r.live_frames_dropped;
+    j["live_commands"] = r.live_commands;
+  }
   if (a.json) {
     print_json(j);
   } else {
@@ -156,6 +179,9 @@ void realtime_command(const RunArgs& a, const Scenario& s) {
                                r.frame_rate_hz);
     std::cout << fmt::format("  frames {}, overruns {}, controls accepted {} / rejected {}\n", r.frames,
                              r.pacing.overruns, r.controls.accepted, r.controls.rejected());
+    if (!a.view.empty())
+      std::cout << fmt::format("  live view: {} frames streamed, {} dropped, {} commands from the pages\n", r.live_frames,
+                               r.live_frames_dropped, r.live_commands);
     if (!a.flightgear.empty()) {
       std::cout << fmt::format("  FlightGear packets: {} sent", r.flightgear.sent);
       if (r.flightgear.refused > 0) std::cout << fmt::format(", {} refused (nothing listening at {})", r.flightgear.refused, a.flightgear);
@@ -180,6 +206,7 @@ void run_command(const RunArgs& a) {
     s.integrator = *k;
   }
   if (!a.out.empty()) s.output.file = a.out;  // else the scenario's [output] file, or none
+  if (!a.view.empty() && !a.realtime) throw ModelError("", 0, "--view", "needs --realtime (the live view watches a run in real time; fdmkit view shows a CSV)");
   if (a.realtime) return realtime_command(a, s);
   const RunSummary r = run_scenario(s);
   if (a.json) {
@@ -253,6 +280,7 @@ const RegisterCommand reg{"run", [](CLI::App& app) {
   sub->add_option("--time-scale", args->time_scale, "With --realtime: multiple of real time")->check(positive());
   units->add("--frame-rate-hz", Dim::Frequency, &args->frame_rate_hz, "With --realtime: frames per second", Sign::Positive);
   sub->add_option("--flightgear", args->flightgear, "Send FlightGear native-FDM packets to HOST:PORT");
+  sub->add_option("--view", args->view, "With --realtime: serve the live view (page, stream, buttons) at HOST:PORT, e.g. 127.0.0.1:8765");
   sub->add_option("--control-port", args->control_port, "Take control datagrams on 127.0.0.1:PORT")->check(number_in(0, 65535));
   sub->add_flag("--lockstep", args->lockstep, "Wait for one control datagram before every frame");
   sub->add_option("--jsbsim-root", args->jsbsim_root, "JSBSim root of a script (default: the nearest folder above it holding aircraft/)");

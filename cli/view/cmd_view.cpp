@@ -32,11 +32,6 @@ bool is_loopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
 
-std::string web_dir() {
-  if (const char* d = std::getenv("FDMKIT_WEB_DIR"); d && *d) return d;
-  return FDMKIT_WEB_DIR;
-}
-
 void serve(const ViewArgs& a) {
   std::vector<view::ViewRun> runs;
   for (const auto& path : a.csvs) {
@@ -50,7 +45,7 @@ void serve(const ViewArgs& a) {
   if (!is_loopback(a.host))
     std::cerr << "fdmkit view: warning: serving on " << a.host
               << ": anyone who can reach this address can read these runs\n";
-  const auto assets = view::load_assets(web_dir());
+  const auto assets = view::load_assets(view::web_dir());
 
   // SIGINT and SIGTERM end the server cleanly: one thread waits for them (blocked everywhere else,
   // the server's threads included, since they inherit this mask).

@@ -1,5 +1,6 @@
 #include "view_server.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -46,6 +47,11 @@ void not_found(httplib::Response& res) {
 }
 
 }  // namespace
+
+std::string web_dir() {
+  if (const char* d = std::getenv("FDMKIT_WEB_DIR"); d && *d) return d;
+  return FDMKIT_WEB_DIR;
+}
 
 // Only the page's kinds of file: a stray file in the folder is not served.
 std::map<std::string, std::string> load_assets(const std::string& dir) {

@@ -13,6 +13,9 @@ class Server;
 
 namespace fdmkit::cli::view {
 
+// The folder of the page's files: FDMKIT_WEB_DIR from the environment, else the build tree's web/.
+std::string web_dir();
+
 // The page: every .html, .js, .css, .png, .svg, .json file of `dir` (flat; index.html is "/", the rest "/assets/NAME"), read
 // once. Without index.html the page is a short note saying how to build it.
 std::map<std::string, std::string> load_assets(const std::string& dir);

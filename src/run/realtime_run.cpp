@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "fdmkit/analysis/airspeed.hpp"
+#include "fdmkit/run/live_frame.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/csv_recorder.hpp"
 
 namespace fdmkit {
@@ -119,6 +121,34 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
     }
   };
 
+  // The live view: a frame every `live_every` ticks (paused ones too, so a page sees the pause),
+  // so the stream stays at or below its rate in wall time whatever the frame rate and time scale.
+  std::optional<LiveFrameWriter> live_writer;
+  std::vector<io::ControlMessage> live_inbox;
+  std::string live_text;
+  std::uint64_t ticks = 0;
+  const std::uint64_t live_every =
+      opt.live ? static_cast<std::uint64_t>(
+                     std::max(1.0, std::ceil(r.frame_rate_hz * opt.time_scale / opt.live->stream_rate_hz - 1e-9)))
+               : 1;
+  auto publish = [&](bool paused, bool ended) {
+    live_writer->write(sim, LiveStatus{paused, ended, r.resets, ended ? step_status_text(r.status) : "running"}, live_text);
+    if (opt.live->frames.publish(live_text)) ++r.live_frames;
+    else ++r.live_frames_dropped;
+  };
+  // The pages' commands take the same path as the datagrams, after them.
+  auto take_live_commands = [&] {
+    if (!opt.live) return;
+    opt.live->commands.take(live_inbox);
+    for (const io::ControlMessage& m : live_inbox) handle(m);
+    r.live_commands += live_inbox.size();
+  };
+  if (opt.live) {
+    live_inbox.reserve(256);
+    live_writer.emplace(sim);
+    publish(false, false);
+  }
+
   while (sim.steps() < total_steps) {
     io::ControlMessage msg;
     if (rx && opt.lockstep) {
@@ -130,6 +160,7 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
         break;
       }
       if (st == io::ControlPollStatus::Accepted) handle(msg);
+      take_live_commands();
     } else {
       const sim::FrameTick tick = clock.wait_next_frame();
       // Drain every datagram that arrived during the frame; rejected ones are only counted.
@@ -139,7 +170,11 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
         if (st == io::ControlPollStatus::SocketError) break;
         msg = {};
       }
-      if (tick.paused) continue;
+      take_live_commands();
+      if (tick.paused) {
+        if (opt.live && ticks++ % live_every == 0) publish(true, false);
+        continue;
+      }
     }
     ++frame;
     ++r.frames;
@@ -153,6 +188,11 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
     }
     if (r.status != StepStatus::Ok) break;
     if (fg) fg->send(io::encode_net_fdm(flightgear_frame(sim, sim.evaluate_now())));
+    if (opt.live && ticks++ % live_every == 0) publish(false, false);
+  }
+  if (opt.live) {
+    publish(clock.paused(), true);
+    opt.live->frames.close();
   }
   r.end_time_s = sim.time();
   r.pacing = clock.stats();

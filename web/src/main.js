@@ -8,6 +8,7 @@ import { Scene } from './scene.js';
 import { Plots } from './plots.js';
 import { renderReadout, renderSidecars } from './readout.js';
 import { labelOf } from './units.js';
+import { startLive } from './live.js';
 
 const $ = (id) => document.getElementById(id);
 const state = { time: 0, t0: 0, t1: 1, playing: false, speed: 1, runs: [], rows: [], errors: [], ready: false };
@@ -16,8 +17,10 @@ const view = {
   get runs() { return state.runs.map((r) => ({ name: r.name, rows: r.rows, columns: r.columns.length })); },
   get rows() { return state.rows.slice(); },
   get errors() { return state.errors.slice(); },
-  get ready() { return state.ready; },
+  get ready() { return state.ready || !!view.liveReady; },
   aircraft: () => (scene ? scene.drawn() : []),
+  camera: () => (scene ? scene.cameraPose() : null),
+  setCamera: (m) => setCamera(m),
   plots: () => (plots ? plots.charts.map((c) => ({ channel: c.name, runs: c.runs, points: c.points })) : []),
   setTime: (t) => setTime(t),
   firstPictureMs: null,
@@ -61,6 +64,9 @@ function setCamera(mode) {
 
 async function start() {
   const mark = (what) => { view.timings[what] = Math.round(performance.now()); };
+  // Served by `fdmkit run --realtime --view`: the live page (live.js). fdmkit view has no such route.
+  const live = await fetch('/api/live');
+  if (live.ok) return startLive(await live.json(), view, showError);
   const infos = await listRuns();
   mark('listed');
   for (const info of infos) if (info.error) showError(info.error);
@@ -103,7 +109,7 @@ async function start() {
     if (e.key === ' ') { e.preventDefault(); togglePlay(); }
     else if (e.key === 'ArrowRight') { e.preventDefault(); step(1); }
     else if (e.key === 'ArrowLeft') { e.preventDefault(); step(-1); }
-    else if (e.key === 'c') setCamera(scene.mode === 'chase' ? 'free' : 'chase');
+    else if (e.key === 'c') setCamera({ chase: 'cockpit', cockpit: 'free', free: 'chase' }[scene.mode]);
   });
   setCamera('chase');
   setTime(state.t0);

@@ -2,7 +2,8 @@
 import { COLORS } from './scene.js';
 import { unitOf } from './units.js';
 
-const READOUT = ['alt_msl_m', 'tas_mps', 'mach', 'alpha_deg', 'beta_deg', 'phi_deg', 'theta_deg', 'psi_deg',
+// cas_mps and load_factor when the run has them (a live run's frames do; fdmkit's CSV not yet).
+const READOUT = ['alt_msl_m', 'tas_mps', 'cas_mps', 'mach', 'load_factor', 'alpha_deg', 'beta_deg', 'phi_deg', 'theta_deg', 'psi_deg',
   'climb_rate_mps', 'throttle_frac', 'elevator_pos_rad', 'aileron_pos_rad', 'rudder_pos_rad', 'flap_pos_rad'];
 
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
@@ -12,7 +13,7 @@ export function renderReadout(el, runs, rows) {
   el.innerHTML = runs.map((r, k) => {
     const i = rows[k];
     const cells = READOUT.filter((n) => r.col[n]).map((n) =>
-      `<tr><td>${n}</td><td class="v" data-channel="${n}">${r.col[n][i].toFixed(3)}</td><td>${esc(unitOf(n))}</td></tr>`);
+      `<tr><td>${n}</td><td class="v" data-channel="${n}">${Number(r.col[n][i]).toFixed(3)}</td><td>${esc(unitOf(n))}</td></tr>`);
     return `<div class="run-name">${swatch(r)}${esc(r.name)} · row ${i}, t = ${r.time[i].toFixed(3)} s</div><table>${cells.join('')}</table>`;
   }).join('');
 }

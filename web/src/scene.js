@@ -1,5 +1,5 @@
-// The 3-D view: ground grid at 0 m MSL, north arrow, each run's track and aircraft, chase and free
-// cameras. Axes and rotations: frames.js.
+// The 3-D view: ground grid at 0 m MSL, north arrow, each run's track and aircraft, chase, cockpit
+// and free cameras. Axes and rotations: frames.js. A live run's track grows (extend()).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { nedToThree, threeRotation, threeToNed, eulerFromThree } from './frames.js';
@@ -63,9 +63,10 @@ export class Scene {
     this.pictures = 0;
   }
 
-  // Adds the tracks and aircraft; sizes the grid to the tracks.
-  setRuns(runs) {
-    let extent = 100, span = 3;
+  // Adds the tracks and aircraft; sizes the grid to the tracks (or to `minExtent` metres, for a
+  // live run whose track is still to come). A run with `capacity` rows keeps room to grow.
+  setRuns(runs, minExtent = 100) {
+    let extent = minExtent, span = 3;
     for (const r of runs) {
       if (!r.pos) continue;
       for (let i = 0; i < r.rows; i++) extent = Math.max(extent, Math.abs(r.pos.north[i]), Math.abs(r.pos.east[i]));
@@ -79,18 +80,15 @@ export class Scene {
     runs.forEach((r, k) => {
       if (!r.pos) return;
       const color = COLORS[r.index % COLORS.length];
-      const pts = new Float32Array(r.rows * 3);
-      const alt = r.col.alt_msl_m;
-      for (let i = 0; i < r.rows; i++) {
-        const [x, y, z] = nedToThree(r.pos.north[i], r.pos.east[i], -alt[i]);
-        pts.set([x, y, z], 3 * i);
-      }
+      const pts = new Float32Array(Math.max(r.rows, r.capacity || 0) * 3);
       const geo = new THREE.BufferGeometry();
       geo.setAttribute('position', new THREE.BufferAttribute(pts, 3));
       this.scene.add(new THREE.Line(geo, new THREE.LineBasicMaterial({ color })));
       const plane = aircraftMesh(color, span);
       this.scene.add(plane);
-      this.runs.push({ run: r, plane });
+      const entry = { run: r, plane, geo, first: 0, drawn: 0 };
+      this.runs.push(entry);
+      this.extend(this.runs.length - 1);
     });
     const first = this.runs[0];
     if (first) {
@@ -98,6 +96,27 @@ export class Scene {
       this.camera.position.set(x - 10 * span, y + 4 * span, z + 10 * span);
       this.controls.target.set(x, y, z);
     }
+  }
+
+  // Draws run k's track up to its last row; `restartAt` starts the line again at that row (after
+  // a reset the aircraft is back at the start, and the old track is dropped). A track past its
+  // capacity stops growing (the aircraft is still drawn).
+  extend(k, restartAt = null) {
+    const e = this.runs[k];
+    const { run, geo } = e;
+    if (restartAt !== null) { e.first = restartAt; e.drawn = 0; }
+    const buf = geo.attributes.position;
+    const room = buf.count;
+    const alt = run.col.alt_msl_m;
+    let i = e.first + e.drawn;
+    for (; i < run.rows && i - e.first < room; i++) {
+      const [x, y, z] = nedToThree(run.pos.north[i], run.pos.east[i], -alt[i]);
+      buf.array.set([x, y, z], 3 * (i - e.first));
+    }
+    e.drawn = i - e.first;
+    geo.setDrawRange(0, e.drawn);
+    buf.needsUpdate = true;
+    geo.computeBoundingSphere();
   }
 
   // Puts every aircraft at its row.
@@ -131,6 +150,17 @@ export class Scene {
     });
   }
 
+  // The camera in three.js axes, placed as the next picture will have it: where it is and where
+  // it looks.
+  cameraPose() {
+    this.placeCamera();
+    this.camera.updateMatrixWorld();
+    const d = new THREE.Vector3();
+    this.camera.getWorldDirection(d);
+    const up = new THREE.Vector3(0, 1, 0).applyQuaternion(this.camera.quaternion);
+    return { mode: this.mode, position: this.camera.position.toArray(), looking: d.toArray(), up: up.toArray() };
+  }
+
   setCamera(mode) {
     this.mode = mode;
     this.controls.enabled = mode === 'free';
@@ -145,8 +175,22 @@ export class Scene {
       this.camera.aspect = w / Math.max(1, h);
       this.camera.updateProjectionMatrix();
     }
+    this.placeCamera();
+    this.renderer.render(this.scene, this.camera);
+    this.pictures++;
+  }
+
+  // Chase and cockpit follow the lead aircraft as it is now; free follows the mouse.
+  placeCamera() {
     const lead = this.runs[0];
-    if (this.mode === 'chase' && lead) {
+    if (this.mode === 'cockpit' && lead) {
+      // At the nose, looking along the body x axis with body -z (the pilot's up) as up: the
+      // camera looks down its own -z, so its axes are (body y, -body z, -body x).
+      const q = lead.plane.quaternion;
+      const toBody = new THREE.Matrix4().makeBasis(new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, -1), new THREE.Vector3(-1, 0, 0));
+      this.camera.quaternion.copy(q).multiply(new THREE.Quaternion().setFromRotationMatrix(toBody));
+      this.camera.position.copy(new THREE.Vector3(0.55 * this.span, 0, -0.12 * this.span).applyQuaternion(q).add(lead.plane.position));
+    } else if (this.mode === 'chase' && lead) {
       // Behind and above the lead aircraft, along its heading (not its bank: steadier).
       const psi = lead.run.col.psi_deg ? lead.run.col.psi_deg[lead.row ?? 0] : 0;
       const p = lead.plane.position, d = 9 * this.span;
@@ -156,7 +200,5 @@ export class Scene {
     } else {
       this.controls.update();
     }
-    this.renderer.render(this.scene, this.camera);
-    this.pictures++;
   }
 }

@@ -8,6 +8,7 @@
 #include "fdmkit/io/control_datagram.hpp"
 #include "fdmkit/io/flightgear.hpp"
 #include "fdmkit/io/udp_socket.hpp"
+#include "fdmkit/run/live_stream.hpp"
 #include "fdmkit/sim/realtime_clock.hpp"
 #include "fdmkit/sim/scenario.hpp"
 #include "fdmkit/sim/simulation.hpp"
@@ -25,6 +26,9 @@ struct RealtimeOptions {
   bool lockstep = false;         // wait for one control datagram before every frame
   double lockstep_timeout_s = 10.0;  // give up waiting after this long
   sim::PacerClock pacer = sim::steady_pacer_clock();  // the wall clock (a simulated one in tests)
+  // The live view (--view): frames published at up to live->stream_rate_hz (paused ticks too),
+  // commands from its pages applied each frame like UDP datagrams. Not owned; null = none.
+  LiveChannels* live = nullptr;
 };
 
 // The frame rate that runs for a requested one: the request, or 1 / dt if that is lower.
@@ -43,6 +47,9 @@ struct RealtimeSummary {
   long rows = 0;
   double wall_time_s = 0.0;
   bool lockstep_timed_out = false;
+  std::uint64_t live_frames = 0;          // frames published to the live view
+  std::uint64_t live_frames_dropped = 0;  // not published: a page held the ring at that instant
+  std::uint64_t live_commands = 0;        // control messages taken from the live view's pages
 };
 
 // The FlightGear view of the simulation's current state.
