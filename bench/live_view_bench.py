@@ -35,13 +35,16 @@ def scenario(d, duration_s):
 
 
 def read_stream(port, counts, k):
-    c = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
-    c.request("GET", "/api/live/events")
-    for raw in c.getresponse():
-        if raw.startswith(b"data: "):
-            counts[k] += 1
-            if b'"ended":true' in raw:
-                break
+    try:
+        c = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
+        c.request("GET", "/api/live/events")
+        for raw in c.getresponse():
+            if raw.startswith(b"data: "):
+                counts[k] += 1
+                if b'"ended":true' in raw:
+                    break
+    except ConnectionError:
+        pass  # a run so short that it ended before this reader was served
 
 
 def one(cli, scen, time_scale, view, readers, browser):
@@ -99,8 +102,9 @@ def main():
           f"{a.repeat} repetitions, {a.readers} stream reader(s){' + chromium' if a.browser else ''}")
     for v in (False, True):
         r = runs[v]
+        each = ", ".join(f"{x['steps_per_cpu_s']:,.0f}" for x in r)
         print(f"  {'with --view' if v else 'without   '}: {med[v]:,.0f} steps per CPU second (median; "
-              f"{', '.join(f'{x['steps_per_cpu_s']:,.0f}' for x in r)}), wall {statistics.median(x['wall_s'] for x in r):.2f} s"
+              f"{each}), wall {statistics.median(x['wall_s'] for x in r):.2f} s"
               + (f", frames streamed {r[0]['live_frames']}, read {r[0]['received']}" if v else ""))
     print(f"  ratio with / without: {med[True] / med[False]:.4f} ({100 * (1 - med[True] / med[False]):+.2f} % cost)")
 

@@ -68,14 +68,17 @@ bool CommandInbox::post(const io::ControlMessage& msg) {
   std::lock_guard lock(mutex_);
   if (waiting_.size() >= capacity_) return false;
   waiting_.push_back(msg);
+  pending_.store(true, std::memory_order_release);
   return true;
 }
 
 void CommandInbox::take(std::vector<io::ControlMessage>& out) {
   out.clear();
+  if (!pending_.load(std::memory_order_acquire)) return;  // the usual frame: nothing, and no lock
   std::unique_lock lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;
   out.swap(waiting_);
+  pending_.store(false, std::memory_order_relaxed);
   waiting_.reserve(capacity_);
 }
 

@@ -121,20 +121,28 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
     }
   };
 
-  // The live view: a frame every `live_every` ticks (paused ones too, so a page sees the pause),
-  // so the stream stays at or below its rate in wall time whatever the frame rate and time scale.
+  // The live view: a frame at the end of a frame or a paused tick (so a page sees the pause), at
+  // most stream_rate_hz a second of wall time (the pacer's clock) however fast the loop runs: at
+  // x4 every fourth frame; flat out, one a stream period. The slack keeps every frame of a loop
+  // that runs at the stream's rate despite jitter, and the average rate is still at most it.
   std::optional<LiveFrameWriter> live_writer;
   std::vector<io::ControlMessage> live_inbox;
   std::string live_text;
-  std::uint64_t ticks = 0;
-  const std::uint64_t live_every =
-      opt.live ? static_cast<std::uint64_t>(
-                     std::max(1.0, std::ceil(r.frame_rate_hz * opt.time_scale / opt.live->stream_rate_hz - 1e-9)))
-               : 1;
+  const sim::PacerClock pacer = opt.pacer.now ? opt.pacer : sim::steady_pacer_clock();
+  const std::chrono::nanoseconds live_period(opt.live ? std::llround(1e9 / opt.live->stream_rate_hz) : 0);
+  const std::chrono::nanoseconds live_slack = live_period / 8;
+  std::chrono::nanoseconds live_next{0};
   auto publish = [&](bool paused, bool ended) {
     live_writer->write(sim, LiveStatus{paused, ended, r.resets, ended ? step_status_text(r.status) : "running"}, live_text);
     if (opt.live->frames.publish(live_text)) ++r.live_frames;
     else ++r.live_frames_dropped;
+  };
+  auto publish_paced = [&](bool paused) {
+    if (!opt.live) return;
+    const std::chrono::nanoseconds now = pacer.now(pacer.context);
+    if (now < live_next - live_slack) return;
+    publish(paused, false);
+    live_next = std::max(live_next + live_period, now + live_period - live_slack);
   };
   // The pages' commands take the same path as the datagrams, after them.
   auto take_live_commands = [&] {
@@ -172,7 +180,7 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
       }
       take_live_commands();
       if (tick.paused) {
-        if (opt.live && ticks++ % live_every == 0) publish(true, false);
+        publish_paced(true);
         continue;
       }
     }
@@ -188,7 +196,7 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
     }
     if (r.status != StepStatus::Ok) break;
     if (fg) fg->send(io::encode_net_fdm(flightgear_frame(sim, sim.evaluate_now())));
-    if (opt.live && ticks++ % live_every == 0) publish(false, false);
+    publish_paced(false);
   }
   if (opt.live) {
     publish(clock.paused(), true);

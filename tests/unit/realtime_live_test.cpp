@@ -64,7 +64,7 @@ struct LiveRun {
   RealtimeSummary summary;
 };
 
-LiveRun fly(const std::string& tag, double duration_s, std::multimap<double, std::string> posts) {
+LiveRun fly(const std::string& tag, double duration_s, std::multimap<double, std::string> posts, double time_scale = 1.0) {
   testing::TempDir dir(tag);
   Scenario s = prepare(load_scenario(testing::source_dir() + "/scenarios/aerosonde_cruise.toml"));
   s.duration = duration_s;  // dt 5 ms; CSV at 20 Hz
@@ -76,6 +76,7 @@ LiveRun fly(const std::string& tag, double duration_s, std::multimap<double, std
   clock.posts = std::move(posts);
   RealtimeOptions opt;
   opt.frame_rate_hz = 60.0;
+  opt.time_scale = time_scale;
   opt.pacer = clock.pacer();
   opt.live = &live;
   LiveRun r;
@@ -160,6 +161,18 @@ TEST(RealtimeLive, ElevatorFromAPageReachesTheFramesAndResetReturnsToTheStart) {
   EXPECT_TRUE(moved);
   EXPECT_TRUE(reset);
   EXPECT_NE(trim, -0.05);
+}
+
+TEST(RealtimeLive, AtFourTimesRealTimeTheStreamKeepsToSixtyFramesAWallSecond) {
+  // 60 frames a simulated second at x4 are 240 a wall second: every fourth of the 120 frames is
+  // streamed, so frames 4 / 60 s of simulated time apart (and the first and the last, saying it
+  // ended), 60 for each of the 0.5 s of wall time.
+  const LiveRun r = fly("rt_live_x4", 2.0, {}, 4.0);
+  ASSERT_EQ(r.summary.status, StepStatus::Ok);
+  EXPECT_EQ(r.summary.frames, 120u);
+  ASSERT_EQ(r.frames.size(), 1u + 30u + 1u);
+  for (std::size_t i = 2; i + 1 < r.frames.size(); ++i)
+    EXPECT_NEAR(r.frames[i]["time_s"].get<double>() - r.frames[i - 1]["time_s"].get<double>(), 4.0 / 60.0, 0.005 + 1e-9);
 }
 
 }  // namespace

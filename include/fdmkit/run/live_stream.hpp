@@ -67,6 +67,7 @@ class CommandInbox {
   std::mutex mutex_;
   std::vector<io::ControlMessage> waiting_;
   std::size_t capacity_;
+  std::atomic<bool> pending_{false};  // something is waiting: take() locks only then
 };
 
 // What the real-time loop shares with the live view's server.
