@@ -17,6 +17,7 @@
 #include "fdmkit/run/jsbsim_script_run.hpp"
 #include "fdmkit/io/scenario_toml.hpp"
 #include "fdmkit/math/units.hpp"
+#include "fdmkit/run/aircraft_class.hpp"
 #include "fdmkit/run/realtime_run.hpp"
 #include "fdmkit/run/run.hpp"
 #ifdef FDMKIT_WEB_DIR
@@ -137,6 +138,7 @@ void realtime_command(const RunArgs& a, const Scenario& s) {
     about["scenario"] = s.name;
     about["scenario_file"] = a.scenario;
     about["aircraft"] = s.aircraft->name;
+    about["aircraft_class"] = aircraft_class(*s.aircraft);
     about["csv"] = s.output.file;
     r = view::run_with_view(s, opt, a.view, about);
 #else

@@ -193,6 +193,8 @@ def test_page_draws_the_runs_and_the_slider_moves_the_aircraft_to_the_row(server
     assert all(c["differ"] > 1000 for c in out["canvas"]["plots"]), out["canvas"]["plots"]
     # Nothing was fetched from anywhere but the server.
     assert all(u.startswith(server.url) for u in out["requests"]), out["requests"]
+    # Each aircraft drawn as its class, from its sidecar (the Aerosonde a UAV, the C172 a light aircraft).
+    assert [a["kind"] for a in out["at"][0]["aircraft"]] == ["uav", "light"]
     for k, at in zip(ks, out["at"]):
         assert at["rows"][0] == k
         a = at["aircraft"][0]

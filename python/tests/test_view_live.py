@@ -158,6 +158,7 @@ def test_live_page_receives_the_run_and_flies_it(view_cli, browser, tmp_path):  
     # 5. The cockpit camera looks along the nose; the readout has CAS and load factor.
     cam, nose = notes["cockpit"]["camera"], notes["cockpit"]["aircraft"][0]["three"]["nose"]
     assert cam["mode"] == "cockpit"
+    assert notes["cockpit"]["aircraft"][0]["kind"] == "uav"  # the Aerosonde, by its class
     right = notes["cockpit"]["aircraft"][0]["three"]["right"]
     assert sum(x * y for x, y in zip(cam["looking"], nose)) > 1 - 1e-9
     # The pilot's up is the body's -z: right wing x nose.

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "fdmkit/run/aircraft_class.hpp"
 #include "fdmkit/analysis/trim_json.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/sim/csv_recorder.hpp"
@@ -34,6 +35,7 @@ void write_sidecar(const Scenario& s, const RunSummary& r, const std::string& pa
   j["scenario_name"] = s.name;
   j["aircraft"] = s.aircraft_file;
   j["aircraft_name"] = s.aircraft ? s.aircraft->name : "";
+  if (s.aircraft) j["aircraft_class"] = aircraft_class(*s.aircraft);  // the picture the view draws
   j["integrator"] = std::string(integrator_name(s.integrator));
   j["dt_s"] = s.dt;
   j["duration_s"] = s.duration;

@@ -8,6 +8,7 @@ import { renderReadout } from './readout.js';
 const D2R = Math.PI / 180;
 const CONTROL_TYPE = 'text/x-fdmkit-control';
 const TRACK_ROWS = 200000;  // about 55 minutes at 60 frames a second; then the track stops growing
+const RECEIVED_KEPT = 100000;  // the first frames' times and positions, for window.fdmkitView.received()
 // Keyboard: one press (or key repeat) moves a channel by this much.
 const STEP = { elevator_rad: 0.5 * D2R, aileron_rad: 0.5 * D2R, rudder_rad: 0.5 * D2R, throttle_frac: 0.05 };
 const RANGE = { elevator_rad: [-Math.PI / 2, Math.PI / 2], aileron_rad: [-Math.PI / 2, Math.PI / 2],
@@ -32,7 +33,8 @@ export async function startLive(info, view, showError) {
   document.body.classList.add('live');
   $('runs-summary').textContent = `live: ${info.scenario} (${info.aircraft}), ${info.frame_rate_hz} frames/s, x${info.time_scale}`;
   const names = info.names;
-  const run = { name: info.scenario, index: 0, rows: 0, capacity: TRACK_ROWS, col: {}, meta: null };
+  const run = { name: info.scenario, index: 0, rows: 0, capacity: TRACK_ROWS, col: {}, meta: null,
+    aircraft_class: info.aircraft_class };
   for (const n of names) run.col[n] = [];
   run.pos = { north: run.col.x_north_m, east: run.col.y_east_m };
   run.time = run.col.time_s;
@@ -50,7 +52,13 @@ export async function startLive(info, view, showError) {
   };
 
   async function send(text) {
-    const r = await fetch('/api/live/control', { method: 'POST', headers: { 'Content-Type': CONTROL_TYPE }, body: `${text}\n` });
+    let r;
+    try {
+      r = await fetch('/api/live/control', { method: 'POST', headers: { 'Content-Type': CONTROL_TYPE }, body: `${text}\n` });
+    } catch (e) {
+      $('live-status').textContent = `not sent (${text}): the run has ended or its server is gone`;
+      return 0;
+    }
     if (!r.ok) showError(`/api/live/control: ${r.status} ${await r.text()}`);
     return r.status;
   }
@@ -121,7 +129,7 @@ export async function startLive(info, view, showError) {
     resets = f.resets;
     for (const n of names) run.col[n].push(f[n] ?? NaN);
     run.rows++;
-    received.push({ time_s: f.time_s, x_north_m: f.x_north_m, y_east_m: f.y_east_m, alt_msl_m: f.alt_msl_m,
+    if (received.length < RECEIVED_KEPT) received.push({ time_s: f.time_s, x_north_m: f.x_north_m, y_east_m: f.y_east_m, alt_msl_m: f.alt_msl_m,
       phi_deg: f.phi_deg, theta_deg: f.theta_deg, psi_deg: f.psi_deg, elevator_rad: f.elevator_rad,
       paused: f.paused, resets: f.resets, wall_ms: performance.now() });
     if (!scene) {

@@ -6,8 +6,11 @@ import { nedToThree, threeRotation, threeToNed, eulerFromThree } from './frames.
 
 export const COLORS = ['#d62728', '#1f77b4', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf'];
 
-// A small aircraft in body axes (x forward, y right, z down), `span` metres across.
-function aircraftMesh(color, span) {
+// A small aircraft in body axes (x forward, y right, z down), `span` metres across, shaped by its
+// class (the sidecar's aircraft_class, include/fdmkit/run/aircraft_class.hpp); a generic one
+// without. Boxes, cylinders and a sphere: enough to tell a UAV from an airliner, and which way is
+// forward (the dark nose) and up (the fin, towards body -z).
+function aircraftMesh(color, span, kind) {
   const g = new THREE.Group();
   const mat = new THREE.MeshLambertMaterial({ color });
   const dark = new THREE.MeshLambertMaterial({ color: 0x333333 });
@@ -15,13 +18,77 @@ function aircraftMesh(color, span) {
     const b = new THREE.Mesh(new THREE.BoxGeometry(lx, ly, lz), m);
     b.position.set(x, y, z);
     g.add(b);
+    return b;
+  };
+  // A cylinder along body x (three.js builds them along y).
+  const tube = (r, len, x, y, z, m = mat) => {
+    const c = new THREE.Mesh(new THREE.CylinderGeometry(r, r, len, 12), m);
+    c.rotation.z = Math.PI / 2;
+    c.position.set(x, y, z);
+    g.add(c);
+  };
+  // A wing swept back by `sweep` (rad) on each side, at body z = z.
+  const swept = (chord, half, sweep, x, z, thick) => {
+    for (const side of [-1, 1]) {
+      const w = box(chord, half, thick, x - Math.tan(sweep) * half / 2, side * half / 2, z);
+      w.rotation.z = side * sweep;
+    }
   };
   const s = span / 3;
-  box(2.0 * s, 0.25 * s, 0.25 * s, 0, 0, 0);                 // fuselage
-  box(0.3 * s, 0.26 * s, 0.2 * s, 1.0 * s, 0, 0, dark);      // nose: which way is forward
-  box(0.45 * s, 3.0 * s, 0.05 * s, 0.15 * s, 0, 0);          // wing
-  box(0.3 * s, 1.1 * s, 0.04 * s, -0.85 * s, 0, 0);          // tailplane
-  box(0.3 * s, 0.04 * s, 0.5 * s, -0.85 * s, 0, -0.25 * s);  // fin, up (body -z)
+  switch (kind) {
+    case 'sphere': {
+      g.add(new THREE.Mesh(new THREE.SphereGeometry(0.5 * s, 24, 16), mat));
+      box(0.25 * s, 0.2 * s, 0.2 * s, 0.5 * s, 0, 0, dark);
+      box(0.05 * s, 0.05 * s, 0.3 * s, 0, 0, -0.55 * s, dark);  // up
+      break;
+    }
+    case 'uav': {  // Aerosonde-like: slim pod, long straight wing, a tail boom and a V tail
+      box(1.3 * s, 0.18 * s, 0.18 * s, 0.1 * s, 0, 0);
+      box(0.2 * s, 0.19 * s, 0.15 * s, 0.75 * s, 0, 0, dark);
+      box(0.22 * s, 3.0 * s, 0.03 * s, 0.15 * s, 0, 0);
+      for (const side of [-1, 1]) {
+        const v = box(0.25 * s, 0.5 * s, 0.03 * s, -0.85 * s, side * 0.2 * s, -0.15 * s);
+        v.rotation.x = side * 0.6;
+      }
+      box(1.0 * s, 0.05 * s, 0.05 * s, -0.45 * s, 0, 0);
+      break;
+    }
+    case 'light': {  // Cessna-like: high wing on a stubby fuselage, conventional tail, propeller
+      box(1.7 * s, 0.3 * s, 0.32 * s, 0, 0, 0);
+      box(0.15 * s, 0.31 * s, 0.25 * s, 0.9 * s, 0, 0, dark);
+      box(0.02 * s, 0.7 * s, 0.06 * s, 0.98 * s, 0, 0, dark);  // propeller
+      box(0.42 * s, 3.0 * s, 0.05 * s, 0.2 * s, 0, -0.2 * s);   // high wing
+      box(0.3 * s, 1.0 * s, 0.04 * s, -0.8 * s, 0, -0.05 * s);
+      box(0.3 * s, 0.04 * s, 0.45 * s, -0.8 * s, 0, -0.28 * s);
+      break;
+    }
+    case 'fighter': {  // F-16-like: long fuselage, short swept wing, one fin, no propeller
+      box(2.6 * s, 0.3 * s, 0.3 * s, 0, 0, 0);
+      box(0.4 * s, 0.2 * s, 0.2 * s, 1.45 * s, 0, 0, dark);
+      swept(0.7 * s, 0.9 * s, 0.6, 0.05 * s, 0, 0.04 * s);
+      swept(0.35 * s, 0.5 * s, 0.6, -1.05 * s, 0, 0.03 * s);
+      box(0.5 * s, 0.04 * s, 0.6 * s, -1.0 * s, 0, -0.4 * s);
+      box(0.3 * s, 0.2 * s, 0.1 * s, 0.6 * s, 0, -0.2 * s, dark);  // canopy
+      break;
+    }
+    case 'airliner': {  // 737-like: long tube, swept low wing, two engines under it, tall fin
+      tube(0.17 * s, 2.8 * s, 0, 0, 0);
+      box(0.2 * s, 0.2 * s, 0.2 * s, 1.45 * s, 0, 0, dark);
+      swept(0.45 * s, 1.5 * s, 0.45, 0.1 * s, 0.1 * s, 0.04 * s);
+      for (const side of [-1, 1]) tube(0.09 * s, 0.4 * s, 0.3 * s, side * 0.55 * s, 0.25 * s, dark);
+      swept(0.3 * s, 0.55 * s, 0.55, -1.2 * s, 0, 0.03 * s);
+      box(0.4 * s, 0.04 * s, 0.6 * s, -1.2 * s, 0, -0.45 * s);
+      break;
+    }
+    default: {  // no class (a CSV without a sidecar): the generic aircraft
+      box(2.0 * s, 0.25 * s, 0.25 * s, 0, 0, 0);                 // fuselage
+      box(0.3 * s, 0.26 * s, 0.2 * s, 1.0 * s, 0, 0, dark);      // nose: which way is forward
+      box(0.45 * s, 3.0 * s, 0.05 * s, 0.15 * s, 0, 0);          // wing
+      box(0.3 * s, 1.1 * s, 0.04 * s, -0.85 * s, 0, 0);          // tailplane
+      box(0.3 * s, 0.04 * s, 0.5 * s, -0.85 * s, 0, -0.25 * s);  // fin, up (body -z)
+    }
+  }
+  g.userData.kind = kind || 'generic';
   return g;
 }
 
@@ -84,7 +151,7 @@ export class Scene {
       const geo = new THREE.BufferGeometry();
       geo.setAttribute('position', new THREE.BufferAttribute(pts, 3));
       this.scene.add(new THREE.Line(geo, new THREE.LineBasicMaterial({ color })));
-      const plane = aircraftMesh(color, span);
+      const plane = aircraftMesh(color, span, (r.meta && r.meta.aircraft_class) || r.aircraft_class);
       this.scene.add(plane);
       const entry = { run: r, plane, geo, first: 0, drawn: 0 };
       this.runs.push(entry);
@@ -144,7 +211,7 @@ export class Scene {
       const nose = new THREE.Vector3(1, 0, 0).applyQuaternion(plane.quaternion);
       const right = new THREE.Vector3(0, 1, 0).applyQuaternion(plane.quaternion);
       return {
-        north_m: p.north, east_m: p.east, alt_msl_m: -p.down, ...eulerFromThree(r3),
+        kind: plane.userData.kind, north_m: p.north, east_m: p.east, alt_msl_m: -p.down, ...eulerFromThree(r3),
         three: { position: plane.position.toArray(), nose: nose.toArray(), right: right.toArray() },
       };
     });
