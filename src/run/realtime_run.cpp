@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "fdmkit/analysis/airspeed.hpp"
+#include "fdmkit/run/live_frame.hpp"
+#include "fdmkit/run/run.hpp"
 #include "fdmkit/sim/csv_recorder.hpp"
 
 namespace fdmkit {
@@ -119,6 +121,42 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
     }
   };
 
+  // The live view: a frame at the end of a frame or a paused tick (so a page sees the pause), at
+  // most stream_rate_hz a second of wall time (the pacer's clock) however fast the loop runs: at
+  // x4 every fourth frame; flat out, one a stream period. The slack keeps every frame of a loop
+  // that runs at the stream's rate despite jitter, and the average rate is still at most it.
+  std::optional<LiveFrameWriter> live_writer;
+  std::vector<io::ControlMessage> live_inbox;
+  std::string live_text;
+  const sim::PacerClock pacer = opt.pacer.now ? opt.pacer : sim::steady_pacer_clock();
+  const std::chrono::nanoseconds live_period(opt.live ? std::llround(1e9 / opt.live->stream_rate_hz) : 0);
+  const std::chrono::nanoseconds live_slack = live_period / 8;
+  std::chrono::nanoseconds live_next{0};
+  auto publish = [&](bool paused, bool ended) {
+    live_writer->write(sim, LiveStatus{paused, ended, r.resets, ended ? step_status_text(r.status) : "running"}, live_text);
+    if (opt.live->frames.publish(live_text)) ++r.live_frames;
+    else ++r.live_frames_dropped;
+  };
+  auto publish_paced = [&](bool paused) {
+    if (!opt.live) return;
+    const std::chrono::nanoseconds now = pacer.now(pacer.context);
+    if (now < live_next - live_slack) return;
+    publish(paused, false);
+    live_next = std::max(live_next + live_period, now + live_period - live_slack);
+  };
+  // The pages' commands take the same path as the datagrams, after them.
+  auto take_live_commands = [&] {
+    if (!opt.live) return;
+    opt.live->commands.take(live_inbox);
+    for (const io::ControlMessage& m : live_inbox) handle(m);
+    r.live_commands += live_inbox.size();
+  };
+  if (opt.live) {
+    live_inbox.reserve(256);
+    live_writer.emplace(sim);
+    publish(false, false);
+  }
+
   while (sim.steps() < total_steps) {
     io::ControlMessage msg;
     if (rx && opt.lockstep) {
@@ -130,6 +168,7 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
         break;
       }
       if (st == io::ControlPollStatus::Accepted) handle(msg);
+      take_live_commands();
     } else {
       const sim::FrameTick tick = clock.wait_next_frame();
       // Drain every datagram that arrived during the frame; rejected ones are only counted.
@@ -139,7 +178,11 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
         if (st == io::ControlPollStatus::SocketError) break;
         msg = {};
       }
-      if (tick.paused) continue;
+      take_live_commands();
+      if (tick.paused) {
+        publish_paced(true);
+        continue;
+      }
     }
     ++frame;
     ++r.frames;
@@ -153,6 +196,11 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
     }
     if (r.status != StepStatus::Ok) break;
     if (fg) fg->send(io::encode_net_fdm(flightgear_frame(sim, sim.evaluate_now())));
+    publish_paced(false);
+  }
+  if (opt.live) {
+    publish(clock.paused(), true);
+    opt.live->frames.close();
   }
   r.end_time_s = sim.time();
   r.pacing = clock.stats();
