@@ -55,11 +55,14 @@ def test_state_array_and_named_fields_agree(fm):
     sim.step(10)
     x, d = sim.state, sim.state_dict
     # The Aerosonde's layout: the rigid body (13), no sub-states (its electric motor has none), then
-    # the discrete values: 6 turbulence, 2 latches of its one engine.
-    assert x.shape == (sim.aircraft.state_size,) == (13 + 6 + 2,)
+    # the discrete values: 6 turbulence, 7 latches of its one engine, 14 malfunction slots.
+    assert x.shape == (sim.aircraft.state_size,) == (13 + 6 + 7 + 14,)
     assert sim.aircraft.continuous_state_size == 13
-    assert sim.state_names[13:] == ["turb_u_mps", "turb_v_mps", "turb_w_mps", "turb_p_radps", "turb_q_radps",
-                                    "turb_r_radps", "engine_0_failure", "engine_0_held_throttle_frac"]
+    assert sim.state_names[13:21] == ["turb_u_mps", "turb_v_mps", "turb_w_mps", "turb_p_radps", "turb_q_radps",
+                                      "turb_r_radps", "engine_0_failure", "engine_0_held_throttle_frac"]
+    assert sim.state_names[21:26] == ["engine_0_thrust_loss_frac", "engine_0_surge_loss_frac",
+                                      "engine_0_surge_recovery_s", "engine_0_fire", "engine_0_propeller_fault"]
+    assert sim.state_names[26:28] == ["airframe_delta_cd", "hydraulic_rate_loss_frac"]
     for i, name in enumerate(sim.state_names[13:], start=13):
         assert d[name] == x[i]
     np.testing.assert_array_equal(d["r_I_m"], x[0:3])

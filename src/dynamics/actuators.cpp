@@ -1,10 +1,13 @@
 // Control-surface actuators: each channel with a time constant or a rate limit has its position in
 // the state (layout.actuator[channel]) and follows its target (the command plus its trim input, the sum
 // clamped to the limits: surfaces never pass their stops) by a rate-limited first-order lag. Channels without dynamics are at
-// their target at once.
+// their target at once. A jammed or runaway surface (dynamics/malfunctions.hpp) is where its latch
+// holds it, and a hydraulic loss cuts every rate limit by its fraction.
 #include "fdmkit/dynamics/actuators.hpp"
 
 #include <algorithm>
+
+#include "fdmkit/dynamics/malfunctions.hpp"
 
 namespace fdmkit {
 namespace {
@@ -13,6 +16,16 @@ constexpr int trim_channel(int c) { return actuator_trim_channel(c); }
 
 double clamped(const AircraftModel& model, int c, double v) {
   return std::clamp(v, model.limits.lo[c], model.limits.hi[c]);
+}
+
+// The faulted surfaces take their latched positions.
+void apply_surface_faults(const AircraftModel& model, const State& x, Controls& s) {
+  const double* m = malfunction_slots(model, x);
+  if (!m) return;
+  for (std::size_t k = 0; k < kFaultSurfaces.size(); ++k) {
+    const double* f = m + kMalfFirstSurface + kSurfaceSlots * static_cast<int>(k);
+    if (f[kSurfaceFault] != 0.0) s.u[static_cast<int>(kFaultSurfaces[k])] = f[kSurfacePosition];
+  }
 }
 
 }  // namespace
@@ -39,10 +52,11 @@ double actuator_target(const AircraftModel& model, const Controls& commands, int
   return std::clamp(sum, std::min(model.limits.lo[c], cmd), std::max(model.limits.hi[c], cmd));
 }
 
-double actuator_rate(const ActuatorSpec& a, double position, double target) {
+double actuator_rate(const ActuatorSpec& a, double position, double target, double rate_limit_fraction) {
   const double tau = a.time_constant > 0.0 ? a.time_constant : kRateLimitTimeConstant;
   const double rate = (target - position) / tau;
-  return a.rate_limit > 0.0 ? std::clamp(rate, -a.rate_limit, a.rate_limit) : rate;
+  const double limit = a.rate_limit * rate_limit_fraction;
+  return a.rate_limit > 0.0 ? std::clamp(rate, -limit, limit) : rate;
 }
 
 Controls surface_positions(const AircraftModel& model, const State& x, const Controls& commands) {
@@ -53,6 +67,7 @@ Controls surface_positions(const AircraftModel& model, const State& x, const Con
       const int o = model.layout.actuator[c];
       s.u[c] = o < 0 ? actuator_target(model, commands, c) : x.x[static_cast<std::size_t>(o)];
     }
+    apply_surface_faults(model, x, s);
     return s;
   }
   const auto& lo = model.limits.lo;
@@ -68,6 +83,7 @@ Controls surface_positions(const AircraftModel& model, const State& x, const Con
   // integrator's overshoot.
   for (int c : model.layout.actuated) s.u[c] = x.x[static_cast<std::size_t>(model.layout.actuator[c])];
   for (int c = 0; c < kControlCount; ++c) s.u[c] = std::clamp(s.u[c], lo[c], hi[c]);
+  apply_surface_faults(model, x, s);
   return s;
 }
 
@@ -85,9 +101,17 @@ void settle_actuators(const AircraftModel& model, const Controls& commands, Stat
 
 void actuator_rates(const AircraftModel& model, const State& x, const Controls& commands,
                     StateDerivative& xdot) {
+  const double* m = malfunction_slots(model, x);
+  const double fraction = m ? 1.0 - m[kMalfHydraulicLoss] : 1.0;
   for (int c : model.layout.actuated) {
     const auto k = static_cast<std::size_t>(model.layout.actuator[c]);
-    xdot.x[k] = actuator_rate(model.actuators[c], x.x[k], actuator_target(model, commands, c));
+    // A faulted surface's actuator state follows the latched position (it is overridden anyway).
+    double target = actuator_target(model, commands, c);
+    if (const int f = fault_surface_index(c); m && f >= 0) {
+      const double* slot = m + kMalfFirstSurface + kSurfaceSlots * f;
+      if (slot[kSurfaceFault] != 0.0) target = slot[kSurfacePosition];
+    }
+    xdot.x[k] = actuator_rate(model.actuators[c], x.x[k], target, fraction);
   }
 }
 

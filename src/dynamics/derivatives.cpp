@@ -1,6 +1,8 @@
 // Newton-Euler in the inertial frame: the only place the state derivative is formed.
 #include "fdmkit/dynamics/derivatives.hpp"
 
+#include "fdmkit/dynamics/malfunctions.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -130,6 +132,12 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   const Controls& us = ev.surfaces;
   ev.aero_memory = model.layout.aero_memory >= 0 ? x.x[static_cast<std::size_t>(model.layout.aero_memory)] : 0.0;
   if (!model.jsbsim) aero_wrench(model, ev.air, ev.geodetic.alt, ev.atmosphere.density, alpha_dot, us, ws, ev);
+  // Airframe damage (a bird strike's): its drag coefficient along the relative wind, through the CG.
+  if (const double* mf = malfunction_slots(model, x); !model.jsbsim && mf && mf[kMalfDeltaCd] != 0.0 && ev.air.tas > 0.0) {
+    const double dcd = mf[kMalfDeltaCd];
+    ev.coefficients[int(Coef::CD)] += dcd;
+    ev.f_aero_B -= (dcd * ev.air.qbar * model.reference.area / ev.air.tas) * ev.air.v_AB_B;
+  }
   thrust_wrench(model, x, us, ws, ev);
   if (model.jsbsim) {
     if (redo) *redo = {ev.f_thrust_B, ev.m_thrust_B, ws.clamped_lookups};

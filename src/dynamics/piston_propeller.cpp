@@ -2,7 +2,9 @@
 // altitude lapse, propeller thrust and torque from tabulated C_T(J), C_P(J) (or over blade pitch
 // and J with a governor), and the shaft speed from I dOmega/dt = Q_engine - Q_prop. With the
 // engine failed the propeller windmills: it settles where the airflow's torque on it (C_P(J) < 0)
-// balances the dead engine's friction, or at C_P(J) = 0 without a friction table.
+// balances the dead engine's friction, or at C_P(J) = 0 without a friction table. A feathered
+// propeller gives neither thrust nor torque and its shaft runs down; a failed governor freezes
+// the blade pitch (docs/training.md).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -116,7 +118,9 @@ EnginePoint piston_point(const Engine& e, const double* sub, const EngineConditi
   const double omega = std::max(sub[kEngineLevel], 0.0);
   double power = 0.0;
   const double qe = engine_torque(e, omega, c, sub, power, clamped);
-  const PropellerLoad load = propeller_load(e.propeller, omega, c.tas, c.rho, pitch_of(e, sub), clamped);
+  const bool feathered = c.propeller_fault == static_cast<int>(PropellerFault::Feathered);
+  const PropellerLoad load =
+      feathered ? PropellerLoad{} : propeller_load(e.propeller, omega, c.tas, c.rho, pitch_of(e, sub), clamped);
   out.thrust = load.thrust;
   // The engine turns the propeller with Q_e; the airframe feels the reaction, against the rotation.
   out.reaction_torque = -e.rotation_sign * qe;
@@ -131,13 +135,20 @@ EnginePoint piston_point(const Engine& e, const double* sub, const EngineConditi
 void piston_rates(const Engine& e, const double* sub, const EngineCondition& c, double* rates) {
   std::uint64_t ignored = 0;
   const double omega = sub[kEngineLevel];
+  if (c.propeller_fault == static_cast<int>(PropellerFault::Feathered)) {
+    rates[kEngineLevel] = -std::max(omega, 0.0) / kFeatherSpinDown_s;
+    rates[kEngineAux] = 0.0;
+    return;
+  }
   const double pitch = pitch_of(e, sub);
   double accel = shaft_excess(e, std::max(omega, 0.0), pitch, c, sub) / e.rotor_inertia;
   if (omega <= 0.0 && accel < 0.0) accel = 0.0;  // a stopped shaft does not turn backwards
   rates[kEngineLevel] = accel;
   (void)ignored;
   const PropellerModel& p = e.propeller;
-  if (p.constant_speed) {
+  if (p.constant_speed && c.propeller_fault == static_cast<int>(PropellerFault::GovernorFailed)) {
+    rates[kEngineAux] = 0.0;  // the pitch stays where the failure found it
+  } else if (p.constant_speed) {
     // The governor coarsens the pitch on overspeed and fines it on underspeed, up to the stops.
     double rate = p.governor_gain * (omega - p.governor_speed);
     if ((sub[kEngineAux] >= p.pitch_max && rate > 0.0) || (sub[kEngineAux] <= p.pitch_min && rate < 0.0)) rate = 0.0;
@@ -147,6 +158,16 @@ void piston_rates(const Engine& e, const double* sub, const EngineCondition& c, 
 
 void piston_settle(const Engine& e, double* sub, const EngineCondition& c) {
   const PropellerModel& p = e.propeller;
+  if (c.propeller_fault == static_cast<int>(PropellerFault::Feathered)) {
+    sub[kEngineLevel] = 0.0;  // stopped, the pitch where it was
+    return;
+  }
+  if (p.constant_speed && c.propeller_fault == static_cast<int>(PropellerFault::GovernorFailed)) {
+    const double pitch = pitch_of(e, sub);  // frozen: the shaft finds its fixed-pitch balance
+    sub[kEngineAux] = pitch;
+    sub[kEngineLevel] = equilibrium_speed(e, pitch, c, sub);
+    return;
+  }
   if (!p.constant_speed) {
     sub[kEngineLevel] = equilibrium_speed(e, 0.0, c, sub);
     sub[kEngineAux] = 0.0;

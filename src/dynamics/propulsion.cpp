@@ -62,7 +62,9 @@ double effective_throttle(const EngineCondition& c) {
 
 bool engine_failed(const EngineCondition& c) { return c.failure >= static_cast<int>(EngineFailure::Flameout); }
 
-EnginePoint engine_point(const Engine& e, const double* sub, const EngineCondition& c, std::uint64_t& clamped) {
+namespace {
+
+EnginePoint healthy_point(const Engine& e, const double* sub, const EngineCondition& c, std::uint64_t& clamped) {
   EnginePoint out;
   const bool off = engine_failed(c) || !c.has_fuel;
   switch (e.type) {
@@ -83,6 +85,16 @@ EnginePoint engine_point(const Engine& e, const double* sub, const EngineConditi
     case EngineType::Turbofan: return turbofan_point(e, sub, c, clamped);
     case EngineType::PistonPropeller: return piston_point(e, sub, c, clamped);
   }
+  return out;
+}
+
+}  // namespace
+
+EnginePoint engine_point(const Engine& e, const double* sub, const EngineCondition& c, std::uint64_t& clamped) {
+  EnginePoint out = healthy_point(e, sub, c, clamped);
+  // A bird strike's damage and a surge take their fractions of the thrust; the spool, the fuel
+  // flow and the propeller's torque are left as they are (docs/training.md).
+  if (c.thrust_loss != 0.0 || c.surge_loss != 0.0) out.thrust *= (1.0 - c.thrust_loss) * (1.0 - c.surge_loss);
   return out;
 }
 

@@ -2,6 +2,7 @@
 // caller's bytes: no allocation, no exceptions, no locale (std::from_chars).
 #include "fdmkit/io/control_datagram.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <string_view>
@@ -33,8 +34,13 @@ Range channel_range(int i) { return ends_with(kControlNames[i], "_rad") ? Range:
 
 // Bits of the "seen" mask, for duplicate detection.
 constexpr int kBitSeq = kControlCount, kBitCmd = kControlCount + 1, kBitEngine = kControlCount + 2,
-              kBitWind = kControlCount + 3;
-static_assert(kBitWind < 64);
+              kBitWind = kControlCount + 3, kBitKind = kControlCount + 4;
+// cmd=fail's parameters, one bit each after kBitKind, in FailureParameter order (Engine is kBitEngine).
+constexpr int kBitParameter = kBitKind + 1;
+constexpr std::array<string_view, static_cast<int>(FailureParameter::Count)> kParameterKeys{
+    "engine", "surface", "thrust_loss_fraction", "recovery_time_s", "drag_coefficient_increase",
+    "position_rad", "runaway_rate_radps", "rate_limit_fraction"};
+static_assert(kBitParameter + static_cast<int>(FailureParameter::Count) < 64);
 
 bool is_space(char c) { return c == ' ' || c == '\t'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -102,6 +108,7 @@ Error parse_command(string_view s, ControlCommand& cmd) {
   else if (s == "reset") cmd = ControlCommand::Reset;
   else if (s == "fail_engine") cmd = ControlCommand::FailEngine;
   else if (s == "set_wind") cmd = ControlCommand::SetWind;
+  else if (s == "fail") cmd = ControlCommand::Fail;
   else return Error::UnknownCommand;
   return Error::None;
 }
@@ -118,6 +125,35 @@ Error parse_wind(string_view s, std::array<double, 3>& wind) {
     if (!last) s.remove_prefix(comma + 1);
   }
   return Error::None;
+}
+
+// One of cmd=fail's parameters, checked for what any aircraft would take (the aircraft's own
+// check is Simulation::fail's).
+Error parse_parameter(FailureParameter p, string_view value, MalfunctionSpec& f) {
+  using P = FailureParameter;
+  if (p == P::Surface) {
+    for (Control c : {Control::Elevator, Control::Aileron, Control::Rudder, Control::Flap}) {
+      const string_view name = kControlNames[static_cast<int>(c)];
+      if (value == name.substr(0, name.size() - 4)) {  // elevator_rad -> elevator
+        f.surface = static_cast<int>(c);
+        return Error::None;
+      }
+    }
+    return Error::UnknownName;
+  }
+  double v = 0.0;
+  if (const Error e = parse_real(value, v); e != Error::None) return e;
+  bool ok = true;
+  switch (p) {
+    case P::ThrustLossFraction: f.thrust_loss_fraction = v; ok = v >= 0.0 && v <= 1.0; break;
+    case P::RecoveryTime: f.recovery_time_s = v; ok = v > 0.0; break;
+    case P::DragCoefficientIncrease: f.drag_coefficient_increase = v; ok = v >= 0.0 && v <= 1.0; break;
+    case P::Position: f.position_rad = v; ok = std::abs(v) <= kControlMaxSurface_rad; break;
+    case P::RunawayRate: f.runaway_rate_radps = v; ok = v != 0.0 && std::abs(v) <= kControlMaxRunawayRate_radps; break;
+    case P::RateLimitFraction: f.rate_limit_fraction = v; ok = v >= 0.0 && v <= 1.0; break;
+    default: break;
+  }
+  return ok ? Error::None : Error::OutOfRange;
 }
 
 ControlParseResult fail(Error e, std::size_t offset) {
@@ -147,7 +183,8 @@ const char* to_string(ControlParseError e) noexcept {
     case Error::OutOfRange: return "value out of range";
     case Error::UnknownCommand: return "unknown command";
     case Error::MissingArgument: return "command is missing its argument";
-    case Error::UnexpectedArgument: return "argument without its command";
+    case Error::UnexpectedArgument: return "argument without its command (or one its failure kind does not take)";
+    case Error::UnknownName: return "unknown failure kind or surface";
   }
   return "unknown error";
 }
@@ -207,8 +244,18 @@ ControlParseResult parse_control_datagram(const std::uint8_t* data, std::size_t 
     } else if (key == "wind_ned_mps") {
       bit = kBitWind;
       e = parse_wind(value, msg.wind_ned_mps);
+    } else if (key == "kind") {
+      bit = kBitKind;
+      const auto k = failure_kind_from_name(value);
+      e = k ? Error::None : Error::UnknownName;
+      if (k) msg.malfunction.what = *k;
     } else {
-      return fail(Error::UnknownKey, pos);
+      for (int p = 1; p < static_cast<int>(FailureParameter::Count); ++p)
+        if (key == kParameterKeys[static_cast<std::size_t>(p)]) {
+          bit = kBitParameter + p;
+          e = parse_parameter(static_cast<FailureParameter>(p), value, msg.malfunction);
+        }
+      if (bit < 0) return fail(Error::UnknownKey, pos);
     }
     if (seen & (std::uint64_t{1} << bit)) return fail(Error::DuplicateKey, pos);
     seen |= std::uint64_t{1} << bit;
@@ -216,14 +263,28 @@ ControlParseResult parse_control_datagram(const std::uint8_t* data, std::size_t 
     pos = end;
   }
 
-  const bool has_engine = seen & (std::uint64_t{1} << kBitEngine);
-  const bool has_wind = seen & (std::uint64_t{1} << kBitWind);
+  auto has = [&](int b) { return (seen & (std::uint64_t{1} << b)) != 0; };
+  const bool has_engine = has(kBitEngine), has_wind = has(kBitWind), has_kind = has(kBitKind);
+  bool has_parameter = false;
+  for (int p = 1; p < static_cast<int>(FailureParameter::Count); ++p) has_parameter |= has(kBitParameter + p);
+  const bool failing = msg.command == ControlCommand::Fail;
   if ((msg.command == ControlCommand::FailEngine && !has_engine) ||
-      (msg.command == ControlCommand::SetWind && !has_wind))
+      (msg.command == ControlCommand::SetWind && !has_wind) || (failing && !has_kind))
     return fail(Error::MissingArgument, kMagic.size());
-  if ((has_engine && msg.command != ControlCommand::FailEngine) ||
-      (has_wind && msg.command != ControlCommand::SetWind))
+  if ((has_engine && msg.command != ControlCommand::FailEngine && !failing) ||
+      (has_wind && msg.command != ControlCommand::SetWind) || (!failing && (has_kind || has_parameter)))
     return fail(Error::UnexpectedArgument, kMagic.size());
+  if (failing) {
+    // Exactly the kind's parameters: each required one given, none it does not take.
+    const FailureParameters params = failure_parameters(msg.malfunction.what);
+    for (int p = 0; p < static_cast<int>(FailureParameter::Count); ++p) {
+      const auto fp = static_cast<FailureParameter>(p);
+      const bool given = p == 0 ? has_engine : has(kBitParameter + p);
+      if (given && !params.allows(fp)) return fail(Error::UnexpectedArgument, kMagic.size());
+      if (!given && params.needs(fp)) return fail(Error::MissingArgument, kMagic.size());
+    }
+    msg.malfunction.engine = has_engine ? msg.engine : -1;
+  }
   if (msg.command != ControlCommand::FailEngine) msg.engine = -1;
 
   out = msg;

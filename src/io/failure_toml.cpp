@@ -1,36 +1,110 @@
-// [[failure]]: an engine failure and its trigger (docs/scenario-format.md).
+// [[failure]]: a failure or malfunction, its parameters and its trigger (docs/scenario-format.md,
+// docs/training.md).
 #include "failure_toml.hpp"
 
+#include "fdmkit/dynamics/malfunctions.hpp"
+#include "fdmkit/sim/malfunction.hpp"
 #include "fdmkit/sim/output_channels.hpp"
 
 namespace fdmkit {
 namespace {
 
-EngineFailureSpec parse_failure(TomlSection& sec, const AircraftModel& m) {
-  EngineFailureSpec f;
+std::string kind_list() {
+  std::string s;
+  for (std::size_t k = 0; k < kFailureKindNames.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == kFailureKindNames.size() ? " or " : ", ") + std::string(kFailureKindNames[k]);
+  return s;
+}
+
+int parse_engine(TomlSection& sec, const AircraftModel& m) {
   const int n = static_cast<int>(m.engines.size());
   if (sec.has("engine_name")) {
     const std::string name = sec.require_string("engine_name");
-    f.engine = -1;
+    int engine = -1;
     for (int i = 0; i < n; ++i)
-      if (m.engines[static_cast<std::size_t>(i)].name == name) f.engine = i;
-    if (f.engine < 0) sec.fail("engine_name", "no [[engine]] named '" + name + "' in the aircraft");
+      if (m.engines[static_cast<std::size_t>(i)].name == name) engine = i;
+    if (engine < 0) sec.fail("engine_name", "no [[engine]] named '" + name + "' in the aircraft");
     if (sec.has("engine")) sec.fail("engine", "give the engine by index or by engine_name, not both");
-  } else {
-    const auto idx = sec.number("engine");
-    if (!idx) sec.fail_missing("engine", "missing required key (the engine's index, 0 = the first [[engine]], or engine_name)");
-    if (!(*idx >= 0 && *idx < n && *idx == static_cast<double>(static_cast<int>(*idx))))
-      sec.fail("engine", "expected an engine index 0 .. " + std::to_string(n - 1) + " (the aircraft has " +
-                             std::to_string(n) + " engines)");
-    f.engine = static_cast<int>(*idx);
+    return engine;
   }
+  const auto idx = sec.number("engine");
+  if (!idx) sec.fail_missing("engine", "missing required key (the engine's index, 0 = the first [[engine]], or engine_name)");
+  if (!(*idx >= 0 && *idx < n && *idx == static_cast<double>(static_cast<int>(*idx))))
+    sec.fail("engine", "expected an engine index 0 .. " + std::to_string(n - 1) + " (the aircraft has " +
+                           std::to_string(n) + " engines)");
+  return static_cast<int>(*idx);
+}
+
+// The key a parameter was given as (for a message about its value).
+std::string key_of(TomlSection& sec, FailureParameter p) {
+  switch (p) {
+    case FailureParameter::Engine: return sec.has("engine_name") ? "engine_name" : "engine";
+    case FailureParameter::Surface: return "surface";
+    case FailureParameter::ThrustLossFraction: return "thrust_loss_fraction";
+    case FailureParameter::RecoveryTime: return sec.quantity_key("recovery_time", Dim::Time);
+    case FailureParameter::DragCoefficientIncrease: return "drag_coefficient_increase";
+    case FailureParameter::Position: return sec.quantity_key("position", Dim::Angle);
+    case FailureParameter::RunawayRate: return sec.quantity_key("runaway_rate", Dim::AngularRate);
+    case FailureParameter::RateLimitFraction: return "rate_limit_fraction";
+    case FailureParameter::Count: break;
+  }
+  return "kind";
+}
+
+void parse_parameters(TomlSection& sec, const AircraftModel& m, EngineFailureSpec& f) {
+  using P = FailureParameter;
+  const FailureParameters params = failure_parameters(f.what);
+  const std::string kind(failure_kind_name(f.what));
+  // A parameter of another kind is a mistake worth naming (not just an unknown key).
+  auto given = [&](P p) {
+    switch (p) {
+      case P::Engine: return sec.has("engine") || sec.has("engine_name");
+      case P::Surface: return sec.has("surface");
+      case P::ThrustLossFraction: return sec.has("thrust_loss_fraction");
+      case P::RecoveryTime: return sec.has_quantity("recovery_time");
+      case P::DragCoefficientIncrease: return sec.has("drag_coefficient_increase");
+      case P::Position: return sec.has_quantity("position");
+      case P::RunawayRate: return sec.has_quantity("runaway_rate");
+      case P::RateLimitFraction: return sec.has("rate_limit_fraction");
+      case P::Count: break;
+    }
+    return false;
+  };
+  for (int k = 0; k < static_cast<int>(P::Count); ++k) {
+    const P p = static_cast<P>(k);
+    if (given(p) && !params.allows(p)) sec.fail(key_of(sec, p), "kind = \"" + kind + "\" takes no such parameter (docs/training.md lists each kind's)");
+    if (!given(p) && params.needs(p)) {
+      if (p == P::Engine) parse_engine(sec, m);  // its own message
+      sec.fail_missing(key_of(sec, p), "missing required key for kind = \"" + kind + "\" (docs/training.md)");
+    }
+  }
+  if (given(P::Engine)) f.engine = parse_engine(sec, m);
+  if (given(P::Surface)) {
+    const std::string name = sec.require_string("surface");
+    const auto c = control_from_name(name + "_rad");
+    if (!c || fault_surface_index(static_cast<int>(*c)) < 0)
+      sec.fail("surface", "unknown surface '" + name + "'; expected elevator, aileron, rudder or flap");
+    f.surface = static_cast<int>(*c);
+  }
+  if (given(P::ThrustLossFraction)) f.thrust_loss_fraction = sec.require_number("thrust_loss_fraction");
+  if (given(P::RecoveryTime)) f.recovery_time_s = sec.require_quantity("recovery_time", Dim::Time);
+  if (given(P::DragCoefficientIncrease)) f.drag_coefficient_increase = sec.require_number("drag_coefficient_increase");
+  if (given(P::Position)) f.position_rad = sec.require_quantity("position", Dim::Angle);
+  if (given(P::RunawayRate)) f.runaway_rate_radps = sec.require_quantity("runaway_rate", Dim::AngularRate);
+  if (given(P::RateLimitFraction)) f.rate_limit_fraction = sec.require_number("rate_limit_fraction");
+  FailureParameter at = FailureParameter::Count;
+  if (const char* why = malfunction_mismatch(f, m, &at)) sec.fail(key_of(sec, at), why);
+}
+
+EngineFailureSpec parse_failure(TomlSection& sec, const AircraftModel& m) {
+  EngineFailureSpec f;
   const std::string kind = sec.require_string("kind");
-  if (kind == "engine_out") f.kind = EngineFailure::EngineOut;
-  else if (kind == "flameout") f.kind = EngineFailure::Flameout;
-  else if (kind == "stuck_throttle") f.kind = EngineFailure::StuckThrottle;
-  else sec.fail("kind", "unknown failure '" + kind + "'; expected engine_out, flameout or stuck_throttle");
+  const auto what = failure_kind_from_name(kind);
+  if (!what || *what == FailureKind::Count) sec.fail("kind", "unknown failure '" + kind + "'; expected " + kind_list());
+  f.what = *what;
+  parse_parameters(sec, m, f);
   const bool at = sec.has_quantity("at_time"), when = sec.has("when");
-  if (at == when) sec.fail(at ? "when" : "at_time_s", "give exactly one trigger: at_time_s, or when with above or below");
+  if (at == when) sec.fail(at ? "when" : "at_time_s", "give exactly one trigger: at_time_s, or when with above, below or rate_above");
   if (at) {
     f.trigger = FailureTrigger::AtTime;
     f.time = sec.require_quantity("at_time", Dim::Time);
@@ -44,10 +118,17 @@ EngineFailureSpec parse_failure(TomlSection& sec, const AircraftModel& m) {
         found = true;
       }
     if (!found) sec.fail("when", "unknown output channel '" + f.channel_name + "' for this aircraft (docs/scenario-format.md lists them)");
-    const bool above = sec.has("above"), below = sec.has("below");
-    if (above == below) sec.fail("above", "a 'when' trigger needs exactly one of above = <value> or below = <value>");
-    f.trigger = above ? FailureTrigger::Above : FailureTrigger::Below;
-    f.value = sec.require_number(above ? "above" : "below");
+    const int n = int(sec.has("above")) + int(sec.has("below")) + int(sec.has("rate_above"));
+    if (n != 1) sec.fail("above", "a 'when' trigger needs exactly one of above = <value>, below = <value> or rate_above = <value per s>");
+    if (sec.has("rate_above")) {
+      f.trigger = FailureTrigger::RateAbove;
+      f.value = sec.require_number("rate_above");
+      if (!(f.value > 0.0)) sec.fail("rate_above", "expected a rate > 0 (the channel's units per second)");
+    } else {
+      const bool above = sec.has("above");
+      f.trigger = above ? FailureTrigger::Above : FailureTrigger::Below;
+      f.value = sec.require_number(above ? "above" : "below");
+    }
   }
   sec.string("description");
   sec.reject_unknown();

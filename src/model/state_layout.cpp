@@ -17,6 +17,17 @@ int append(int& size, std::vector<std::string>& names, int n, Name name) {
   return first;
 }
 
+// Discrete names of an engine's latches (after engine_<i>_) and of the malfunction slots, in the
+// order of dynamics/propulsion.hpp (kLatch...) and dynamics/malfunctions.hpp.
+constexpr const char* kLatchNames[StateLayout::kEngineLatches] = {
+    "failure", "held_throttle_frac", "thrust_loss_frac", "surge_loss_frac", "surge_recovery_s", "fire", "propeller_fault"};
+constexpr const char* kMalfunctionNames[StateLayout::kMalfunctionSlots] = {
+    "airframe_delta_cd", "hydraulic_rate_loss_frac",
+    "elevator_fault", "elevator_fault_position_rad", "elevator_fault_rate_radps",
+    "aileron_fault", "aileron_fault_position_rad", "aileron_fault_rate_radps",
+    "rudder_fault", "rudder_fault_position_rad", "rudder_fault_rate_radps",
+    "flap_fault", "flap_fault_position_rad", "flap_fault_rate_radps"};
+
 bool has_engine_states(const Engine& e) {
   return e.type == EngineType::Turbofan || e.type == EngineType::PistonPropeller;
 }
@@ -72,8 +83,10 @@ void assign_state_layout(AircraftModel& model) {
   for (int i = 0; i < n_engines; ++i) {
     const std::string p = "engine_" + std::to_string(i) + "_";
     l.engine_latch[static_cast<std::size_t>(i)] = append(l.discrete, l.discrete_names, StateLayout::kEngineLatches,
-        [&](int k) { return p + (k == 0 ? "failure" : "held_throttle_frac"); });
+        [&](int k) { return p + kLatchNames[k]; });
   }
+  l.malfunction = append(l.discrete, l.discrete_names, StateLayout::kMalfunctionSlots,
+                         [](int k) { return std::string(kMalfunctionNames[k]); });
   if (model.daveml && model.daveml->control) {
     const DaveBlock& law = *model.daveml->control;
     if (model.daveml->sampled_law) {

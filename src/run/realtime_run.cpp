@@ -116,6 +116,10 @@ RealtimeSummary run_realtime(const Scenario& s, const RealtimeOptions& opt) {
         // Latched in the engine's sub-state like a scenario's [[failure]]; no such engine: refused.
         if (!sim.fail_engine(msg.engine, EngineFailure::EngineOut)) ++r.unsupported_commands;
         break;
+      case io::ControlCommand::Fail:
+        // Any malfunction (docs/training.md); one this aircraft cannot have: refused.
+        if (!sim.fail(msg.malfunction)) ++r.unsupported_commands;
+        break;
     }
   };
 

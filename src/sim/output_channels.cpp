@@ -55,6 +55,7 @@ double engine_fuel_flow(const OutputContext& c, int i) { return c.ev.fuel_flow_k
 double engine_power(const OutputContext& c, int i) { return c.ev.engine_power_w[static_cast<std::size_t>(i)]; }
 double engine_efficiency(const OutputContext& c, int i) { return c.ev.prop_efficiency[static_cast<std::size_t>(i)]; }
 double engine_failure(const OutputContext& c, int i) { return engine_latch(c.model, c.x, i)[kLatchFailure]; }
+double engine_fire(const OutputContext& c, int i) { return engine_latch(c.model, c.x, i)[kLatchFire]; }
 
 // The channels every model has, in CSV order; the parts' channels go in between these lists.
 const std::vector<Fixed> kHead = {
@@ -189,6 +190,7 @@ std::vector<Channel> model_channels(const AircraftModel& model) {
     if (piston) part(p + "shaft_power_w", "shaft power the piston engine delivers", engine_power, i);
     if (prop) part(p + "prop_efficiency", "propeller efficiency J C_T / C_P", engine_efficiency, i);
     part(p + "failure", "latched failure: 0 none, 1 stuck_throttle, 2 flameout, 3 engine_out", engine_failure, i);
+    part(p + "fire", "fire warning: 1 from a fire until the crew pulls the fire handle (docs/training.md)", engine_fire, i);
   }
   fixed(kTail);
   return out;
@@ -203,7 +205,7 @@ bool is_channel_name(std::string_view name) {
       {"gear_normal_", {"n"}},
       {"gear_compression_", {"m"}},
       {"fuel_", {"kg"}},
-      {"engine_", {"thrust_n", "rpm", "power_level", "fuel_flow_kgps", "shaft_power_w", "prop_efficiency", "failure"}}};
+      {"engine_", {"thrust_n", "rpm", "power_level", "fuel_flow_kgps", "shaft_power_w", "prop_efficiency", "failure", "fire"}}};
   for (const auto& [prefix, suffixes] : kParts) {
     if (name.substr(0, prefix.size()) != prefix) continue;
     std::size_t k = prefix.size();

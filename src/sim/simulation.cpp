@@ -9,6 +9,7 @@
 #include "fdmkit/env/geodesy.hpp"
 #include "fdmkit/io/error.hpp"
 #include "fdmkit/sim/fcs_sampler.hpp"
+#include "fdmkit/sim/malfunction.hpp"
 #include "fdmkit/sim/output_channels.hpp"
 
 #include <algorithm>
@@ -107,6 +108,10 @@ Simulation::Simulation(const Scenario& s)
     state_ = initial_;
     before_ = initial_;
   }
+  fired_.assign(failures_.size(), 0);
+  trigger_seen_.assign(failures_.size(), 0);
+  trigger_last_.assign(failures_.size(), 0.0);
+  trigger_last_t_.assign(failures_.size(), 0.0);
   check_failures();
   count_saturation_.fill(true);
   if (model_->fcs)
@@ -194,13 +199,20 @@ std::vector<std::pair<std::int64_t, const State*>> Simulation::checkpoints() con
 }
 
 bool Simulation::fail_engine(int engine, EngineFailure kind) {
-  if (engine < 0 || engine >= static_cast<int>(model_->engines.size())) return false;
-  double* latch = engine_latch(*model_, state_, engine);
-  const EngineFailure now = engine_failure_of(*model_, state_, engine);
-  if (static_cast<int>(kind) <= static_cast<int>(now)) return true;  // already as bad
-  // A stuck throttle holds the lever where it is now (or where an earlier stuck failure held it).
-  if (now == EngineFailure::None) latch[kLatchHeldThrottle] = controls()[Control::Throttle];
-  latch[kLatchFailure] = static_cast<double>(kind);
+  MalfunctionSpec f;
+  f.engine = engine;
+  f.what = kind == EngineFailure::StuckThrottle ? FailureKind::StuckThrottle
+           : kind == EngineFailure::Flameout    ? FailureKind::Flameout
+                                                : FailureKind::EngineOut;
+  return fail(f);
+}
+
+bool Simulation::fail(const MalfunctionSpec& f) {
+  if (malfunction_mismatch(f, *model_)) return false;
+  // A jam holds a surface where it is now, a runaway starts there, a stuck lever stays put.
+  const bool needs_surfaces = f.what == FailureKind::ControlJam || f.what == FailureKind::ActuatorRunaway;
+  const Controls surfaces = needs_surfaces ? evaluation_now().surfaces : Controls{};
+  latch_malfunction(*model_, f, surfaces, controls()[Control::Throttle], state_);
   integrator_.reset();  // the state jumped: multistep history no longer applies
   return true;
 }
@@ -213,15 +225,31 @@ void Simulation::check_failures() {
   const Evaluation& ev = need_eval ? evaluation_now() : scratch_.scratch;
   const Controls u = need_eval ? controls() : Controls{};
   const OutputContext ctx{*model_, state_, ev, u, t, env_.earth, r_E0_, R_NE0_};
-  for (const auto& f : failures_) {
-    if (static_cast<int>(f.kind) <= static_cast<int>(engine_failure_of(*model_, state_, f.engine))) continue;  // latched
+  for (std::size_t k = 0; k < failures_.size(); ++k) {
+    const auto& f = failures_[k];
+    // Engine failures are latched by severity; every other malfunction fires once per run.
+    const bool engine_failure = f.kind() != EngineFailure::None;
+    if (engine_failure && static_cast<int>(f.kind()) <= static_cast<int>(engine_failure_of(*model_, state_, f.engine))) continue;
+    double value = 0.0;
+    if (f.trigger != FailureTrigger::AtTime) value = f.channel.value(ctx);
     bool fire = false;
     switch (f.trigger) {
       case FailureTrigger::AtTime: fire = t + 1e-9 * dt_ >= f.time; break;
-      case FailureTrigger::Above: fire = f.channel.value(ctx) > f.value; break;
-      case FailureTrigger::Below: fire = f.channel.value(ctx) < f.value; break;
+      case FailureTrigger::Above: fire = value > f.value; break;
+      case FailureTrigger::Below: fire = value < f.value; break;
+      case FailureTrigger::RateAbove:
+        // The change since the last check, per second (none at the first check of a run).
+        fire = trigger_seen_[k] && std::abs(value - trigger_last_[k]) > f.value * (t - trigger_last_t_[k]);
+        trigger_last_[k] = value;
+        trigger_last_t_[k] = t;
+        trigger_seen_[k] = 1;
+        break;
     }
-    if (fire) fail_engine(f.engine, f.kind);
+    if (!engine_failure && fired_[k]) continue;
+    if (fire) {
+      if (!engine_failure) fired_[k] = 1;
+      fail(f);
+    }
   }
 }
 
@@ -250,6 +278,8 @@ void Simulation::set_state(const State& x) {
                          std::to_string(x.x.size()) + " and " + std::to_string(x.d.size()));
   state_ = x;
   finite_ok_ = true;
+  // A state from elsewhere: rate triggers start again; time triggers count as fired when passed.
+  std::fill(trigger_seen_.begin(), trigger_seen_.end(), 0);
   integrator_.reset();
   clear_checkpoints();
   take_checkpoints();
@@ -270,6 +300,8 @@ void Simulation::restore(const SimulationSnapshot& snap) {
                          std::to_string(SimulationSnapshot::kVersion));
   set_state(snap.state);
   steps_ = snap.steps;
+  for (std::size_t k = 0; k < failures_.size(); ++k)
+    if (failures_[k].trigger == FailureTrigger::AtTime) fired_[k] = time() > failures_[k].time + 1e-9 * dt_;
   clear_checkpoints();
   take_checkpoints();
   if (turbulence_ && snap.turbulence) turbulence_state_ = *snap.turbulence;
@@ -287,6 +319,8 @@ void Simulation::reset() {
   clear_checkpoints();
   take_checkpoints();
   if (turbulence_) turbulence_state_ = turbulence_->initial_state(turbulence_stream_);
+  std::fill(fired_.begin(), fired_.end(), 0);
+  std::fill(trigger_seen_.begin(), trigger_seen_.end(), 0);
   check_failures();
 }
 
@@ -313,6 +347,7 @@ StepStatus Simulation::step() {
   integrator_.step(f, state_, t, dt_);
   state_.normalize_attitude();
   if (!model.tanks.empty()) clamp_fuel(model, before_, state_);
+  advance_malfunctions(model, dt_, state_);  // a surge recovering, a runaway surface travelling
   ++steps_;
   if (!state_.all_finite()) {
     finite_ok_ = false;

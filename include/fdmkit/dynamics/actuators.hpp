@@ -40,7 +40,7 @@ double actuator_demand(const AircraftModel& model, const Controls& commands, int
 double actuator_target(const AircraftModel& model, const Controls& commands, int channel);
 // True when the demand of the channel is outside its limits (the surface is held at a stop).
 bool actuator_saturated(const AircraftModel& model, const Controls& commands, int channel);
-// d position / dt of one actuator.
-double actuator_rate(const ActuatorSpec& actuator, double position, double target);
+// d position / dt of one actuator; a hydraulic loss leaves rate_limit_fraction of its rate limit.
+double actuator_rate(const ActuatorSpec& actuator, double position, double target, double rate_limit_fraction = 1.0);
 
 }  // namespace fdmkit

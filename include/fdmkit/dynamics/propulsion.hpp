@@ -20,6 +20,18 @@ inline constexpr int kEngineSubStates = StateLayout::kEngineStates;
 // Its latches start at d[layout.engine_latch[i]]:
 inline constexpr int kLatchFailure = 0;   // latched failure (EngineFailure as a number)
 inline constexpr int kLatchHeldThrottle = 1;  // the throttle a stuck_throttle failure holds
+inline constexpr int kLatchThrustLoss = 2;    // fraction of the thrust a bird strike took (permanent)
+inline constexpr int kLatchSurgeLoss = 3;     // fraction of the thrust a surge takes now (decays between steps)
+inline constexpr int kLatchSurgeRecovery = 4; // the surge's recovery time constant, s
+inline constexpr int kLatchFire = 5;          // 1 while the engine's fire warning is on
+inline constexpr int kLatchPropeller = 6;     // PropellerFault as a number
+static_assert(StateLayout::kEngineLatches == 7);
+
+// A propeller's latched fault: the governor holds no speed (the blade pitch frozen), or the blade
+// is at feather (no thrust, no windmilling drag, the shaft stopping).
+enum class PropellerFault : int { None = 0, GovernorFailed = 1, Feathered = 2 };
+// Time constant of a feathered propeller's shaft running down (a modelling choice: a few seconds).
+inline constexpr double kFeatherSpinDown_s = 2.0;
 
 // Latched in the sub-state; a more severe failure replaces a milder one, never the reverse.
 enum class EngineFailure : int { None = 0, StuckThrottle = 1, Flameout = 2, EngineOut = 3 };
@@ -36,6 +48,9 @@ struct EngineCondition {
   bool has_fuel = true;
   int failure = 0;           // the engine's latched EngineFailure
   double held_throttle = 0.0;  // the lever a stuck_throttle failure holds
+  double thrust_loss = 0.0;    // bird strike's latched thrust loss fraction
+  double surge_loss = 0.0;     // a surge's thrust deficit fraction of this instant
+  int propeller_fault = 0;     // PropellerFault
 };
 
 struct EnginePoint {
@@ -72,6 +87,9 @@ inline void set_latches(EngineCondition& c, const AircraftModel& model, const St
   const double* l = engine_latch(model, x, i);
   c.failure = static_cast<int>(l[kLatchFailure] + 0.5);
   c.held_throttle = l[kLatchHeldThrottle];
+  c.thrust_loss = l[kLatchThrustLoss];
+  c.surge_loss = l[kLatchSurgeLoss];
+  c.propeller_fault = static_cast<int>(l[kLatchPropeller] + 0.5);
 }
 
 // Effective throttle: the held one after a stuck_throttle failure.

@@ -5,6 +5,7 @@
 //
 //   fdmkit1 seq=12 elevator_rad=-0.02 throttle_frac=0.7\n
 //   fdmkit1 cmd=set_wind wind_ned_mps=1,2,0\n
+//   fdmkit1 cmd=fail kind=surge engine=0 thrust_loss_fraction=0.6 recovery_time_s=3\n
 //
 // The parser never allocates, never throws and leaves `out` untouched unless the whole
 // datagram is valid: a bad datagram is counted and ignored, never half applied.
@@ -15,6 +16,7 @@
 #include <optional>
 
 #include "fdmkit/dynamics/controls.hpp"
+#include "fdmkit/sim/engine_failure.hpp"
 
 namespace fdmkit::io {
 
@@ -24,8 +26,9 @@ inline constexpr std::size_t kControlDatagramMaxBytes = 512;  // including the n
 inline constexpr double kControlMaxSurface_rad = 1.5707963267948966;  // |x| <= 90 deg for *_rad
 inline constexpr double kControlMaxWind_mps = 150.0;          // each component of wind_ned_mps
 inline constexpr int kControlMaxEngineIndex = 15;
+inline constexpr double kControlMaxRunawayRate_radps = 10.0;  // |runaway_rate_radps|
 
-enum class ControlCommand : std::uint8_t { None, Pause, Resume, Reset, FailEngine, SetWind };
+enum class ControlCommand : std::uint8_t { None, Pause, Resume, Reset, FailEngine, SetWind, Fail };
 
 struct ControlMessage {
   std::optional<std::uint64_t> seq;                             // sender's sequence number
@@ -34,6 +37,8 @@ struct ControlMessage {
   ControlCommand command = ControlCommand::None;
   int engine = -1;                                              // FailEngine: engine index
   std::array<double, 3> wind_ned_mps{};                         // SetWind: steady wind, N E D
+  MalfunctionSpec malfunction;                                  // Fail: kind= and its parameters
+                                                                // (engine= goes to malfunction.engine)
 
   std::optional<double> get(Control c) const { return controls[static_cast<int>(c)]; }
   // Writes the channels present in this message into u and leaves the others as they are.
@@ -55,7 +60,8 @@ enum class ControlParseError : std::uint8_t {
   OutOfRange,          // a number outside the channel's range (or outside double's)
   UnknownCommand,
   MissingArgument,     // cmd=fail_engine without engine=, cmd=set_wind without wind_ned_mps=
-  UnexpectedArgument,  // engine= or wind_ned_mps= without their command
+  UnexpectedArgument,  // engine= or wind_ned_mps= without their command; a parameter the failure kind does not take
+  UnknownName,         // kind= not a failure kind, surface= not elevator, aileron, rudder or flap
 };
 
 const char* to_string(ControlParseError e) noexcept;

@@ -14,7 +14,11 @@
 //   stall memory           one, where the stall has hysteresis
 // Discrete values (State::d, held over a step, changed only between steps):
 //   turbulence             6 (u, v, w, p, q, r of the air mass, body axes), always first
-//   engine latches         two per engine: the latched failure and the throttle a stuck lever holds
+//   engine latches         seven per engine: the latched failure, the throttle a stuck lever holds,
+//                          the bird-strike thrust loss, the surge's thrust deficit and recovery
+//                          time, the fire indication and the propeller's fault (dynamics/propulsion.hpp)
+//   malfunctions           airframe and flight controls, always (dynamics/malfunctions.hpp): the
+//                          drag increase, the hydraulic loss, a jam or runaway per primary surface
 //   DAVE-ML law outputs    the control law's commands, sampled once per step (a per_step law)
 //   DAVE-ML commands       a continuous law's scheduled commands, held between steps
 //   JSBSim properties      a JSBSim aircraft's property array (its flight-control system and a
@@ -33,7 +37,8 @@ struct StateLayout {
   static constexpr int kRigid = 13;
   static constexpr int kChannels = 16;       // control channels (>= kControlCount)
   static constexpr int kEngineStates = 2;    // continuous states of an engine that has any
-  static constexpr int kEngineLatches = 2;   // discrete values of every engine
+  static constexpr int kEngineLatches = 7;   // discrete values of every engine
+  static constexpr int kMalfunctionSlots = 14;  // airframe and control malfunctions (dynamics/malfunctions.hpp)
   static constexpr int kTurbulenceSize = 6;
 
   int continuous = kRigid;
@@ -47,6 +52,7 @@ struct StateLayout {
   int tanks = 0;
   int aero_memory = -1;                   // offset in x, or -1
   int turbulence = 0;                     // offset in d
+  int malfunction = -1;                   // offset in d of the malfunction slots, or -1 (a hand-built layout)
   int daveml_law = -1;                    // offset in d of a per_step law's outputs, or -1
   int daveml_commands = -1;               // offset in d of held scheduled commands, or -1
   int jsbsim_properties = -1;             // offset in d of a JSBSim aircraft's property array, or -1

@@ -66,6 +66,9 @@ class Simulation {
   // Latches a failure in engine `engine`'s discrete state now (the UDP control's fail_engine); false
   // when there is no such engine. A milder failure does not replace a more severe one.
   bool fail_engine(int engine, EngineFailure kind);
+  // Latches any malfunction now (the UDP control's cmd=fail; docs/training.md); false when it does
+  // not apply to this aircraft (malfunction_mismatch, sim/malfunction.hpp). Nothing allocated.
+  bool fail(const MalfunctionSpec& f);
 
   SimulationSnapshot save() const;
   void restore(const SimulationSnapshot& snap);
@@ -146,6 +149,10 @@ class Simulation {
   void advance_turbulence();
   // [[failure]] triggers, checked at the start and after every step.
   std::vector<EngineFailureSpec> failures_;
+  std::vector<char> fired_;           // per failure: a malfunction (not an engine failure) has fired this run
+  std::vector<char> trigger_seen_;    // per failure: a rate trigger has its last value
+  std::vector<double> trigger_last_;  // that value and its time
+  std::vector<double> trigger_last_t_;
   Vec3 r_E0_ = Vec3::Zero();
   Mat3 R_NE0_ = Mat3::Identity();
   void check_failures();
