@@ -17,6 +17,17 @@
 namespace fdmkit {
 namespace {
 
+// Airframe damage (a bird strike's, dynamics/malfunctions.hpp): its drag coefficient increase along
+// the relative wind, through the CG (no moment).
+void add_airframe_drag(const AircraftModel& model, const State& x, Evaluation& ev) {
+  const double* mf = malfunction_slots(model, x);
+  if (model.jsbsim || !mf || mf[kMalfDeltaCd] == 0.0 || !(ev.air.tas > 0.0)) return;
+  const double dcd = mf[kMalfDeltaCd];
+  ev.coefficients[int(Coef::CD)] += dcd;
+  ev.f_aero_B -= (dcd * ev.air.qbar * model.reference.area / ev.air.tas) * ev.air.v_AB_B;
+}
+
+
 // Airspeed below which alpha-dot is faded out (see evaluate()); 1 m/s is far below any flying speed.
 constexpr double kMinSpeedForAlphaDot = 1.0;  // m/s
 
@@ -132,12 +143,7 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   const Controls& us = ev.surfaces;
   ev.aero_memory = model.layout.aero_memory >= 0 ? x.x[static_cast<std::size_t>(model.layout.aero_memory)] : 0.0;
   if (!model.jsbsim) aero_wrench(model, ev.air, ev.geodetic.alt, ev.atmosphere.density, alpha_dot, us, ws, ev);
-  // Airframe damage (a bird strike's): its drag coefficient along the relative wind, through the CG.
-  if (const double* mf = malfunction_slots(model, x); !model.jsbsim && mf && mf[kMalfDeltaCd] != 0.0 && ev.air.tas > 0.0) {
-    const double dcd = mf[kMalfDeltaCd];
-    ev.coefficients[int(Coef::CD)] += dcd;
-    ev.f_aero_B -= (dcd * ev.air.qbar * model.reference.area / ev.air.tas) * ev.air.v_AB_B;
-  }
+  add_airframe_drag(model, x, ev);
   thrust_wrench(model, x, us, ws, ev);
   if (model.jsbsim) {
     if (redo) *redo = {ev.f_thrust_B, ev.m_thrust_B, ws.clamped_lookups};
@@ -198,6 +204,7 @@ void evaluate_instant(const AircraftModel& model, const Environment& env, const 
   }
   ws.clamped_lookups += ws.clamped_lookups - clamps_before - ev.aero_alpha_dot_clamps;
   aero_wrench_alpha_dot(model, ev.air, alpha_dot, ev.surfaces, ws, ev);
+  add_airframe_drag(model, x, ev);  // the second pass recomputed the aerodynamic force
   newton_euler(model, x, idot_w, ev);
 }
 

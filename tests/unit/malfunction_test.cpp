@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "fdmkit/analysis/prepare.hpp"
@@ -196,7 +197,12 @@ TEST_F(Malfunctions, FireWarnsUntilTheCrewPullsTheHandle) {
 }
 
 TEST(MalfunctionsCessna, BirdStrikeTakesThrustAndAddsDrag) {
-  const Scenario s = prepare(load_scenario(testing::source_dir() + "/scenarios/c172_cruise.toml"));
+  Scenario s = prepare(load_scenario(testing::source_dir() + "/scenarios/c172_cruise.toml"));
+  // Without the alpha-dot terms: their second pass reads the acceleration, which the damage
+  // changes (so the alpha-dot lift and moment would change too); the drag itself is the same.
+  auto m = std::make_shared<AircraftModel>(*s.aircraft);
+  m->aero.uses_alpha_dot = false;
+  s.aircraft = m;
   Simulation sim(s);
   sim.run(1.0);
   const Evaluation before = sim.evaluate_now();
