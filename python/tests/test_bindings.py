@@ -42,7 +42,7 @@ def test_outputs_name_every_channel_with_its_unit(fm):
     # Every aircraft's channels, then the Aerosonde's one electric engine (no gear, no tanks).
     common = [n for n, _ in fm.channels()]
     assert [n for n in names if n not in common] == ["engine_0_thrust_n", "engine_0_rpm", "engine_0_fuel_flow_kgps",
-                                                     "engine_0_prop_efficiency", "engine_0_failure"]
+                                                     "engine_0_prop_efficiency", "engine_0_failure", "engine_0_fire"]
     out = sim.outputs(["alt_msl_m", "tas_mps"])
     assert out["alt_msl_m"] == pytest.approx(300.0)
     assert out["tas_mps"] == pytest.approx(25.0)

@@ -191,12 +191,13 @@ TEST(TurbofanChannels, OnlyWhatTheModelHas) {
   // The B737's JT8Ds give no rotor speeds: no rpm column; no turbofan has a shaft power.
   EXPECT_EQ(names(std::string(FDMKIT_SOURCE_DIR) + "/aircraft/b737.toml"),
             (std::vector<std::string>{"engine_0_thrust_n", "engine_0_power_level", "engine_0_fuel_flow_kgps",
-                                      "engine_0_failure"}));
+                                      "engine_0_failure", "engine_0_fire"}));
   EXPECT_EQ(names(kData + "turbofan_test.toml"),
             (std::vector<std::string>{"engine_0_thrust_n", "engine_0_rpm", "engine_0_power_level",
-                                      "engine_0_fuel_flow_kgps", "engine_0_failure"}));
+                                      "engine_0_fuel_flow_kgps", "engine_0_failure", "engine_0_fire"}));
   EXPECT_TRUE(is_channel_name("engine_1_power_level"));
   EXPECT_FALSE(is_channel_name("engine_1_level"));
+  EXPECT_TRUE(is_channel_name("engine_1_fire"));  // every engine can burn (docs/training.md)
 }
 
 }  // namespace
