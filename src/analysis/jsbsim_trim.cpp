@@ -128,6 +128,7 @@ class Problem {
       : model_(model), jm_(*model.jsbsim), env_(env), u_(u), base_(x), t_(t), p_(p), mode_(mode),
         axes_(axes_of(mode)), slots_(slots_of(jm_)), ws_(model), ground_theta_start_(p.theta_rad),
         ground_phi_start_(p.phi_rad) {
+    ws_.contacts.trimming = true;  // FGTrim: no compression speed, the friction holds the accelerations alone
     // The values of every variable; the unknowns' are overwritten by the solver.
     const double* v = jsbsim_properties(model, x);
     values_ = {p.alpha_rad, p.beta_rad, p.phi_rad, p.theta_rad, p.position.alt,

@@ -6,6 +6,7 @@
 
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/daveml_eval.hpp"
+#include "fdmkit/dynamics/jsbsim_contacts.hpp"
 #include "fdmkit/dynamics/jsbsim_eval.hpp"
 #include "fdmkit/dynamics/fcs_commands.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
@@ -48,6 +49,16 @@ void newton_euler(const AircraftModel& model, const State& x, const Vec3& idot_w
   Vec3 h_dot = moment - w.cross(mp.inertia_B * w);
   if (!model.tanks.empty()) h_dot -= idot_w;
   ev.w_dot_B = mp.inertia_inv_B * h_dot;
+}
+
+// The accelerations; a JSBSim aircraft's contact friction then comes from them (FGAccelerations
+// resolves it after the other forces' accelerations) and is added before they are taken again.
+void accelerations(const AircraftModel& model, const EarthModel& earth, const State& x, const Vec3& idot_w,
+                   Workspace& ws, Evaluation& ev) {
+  newton_euler(model, x, idot_w, ev);
+  if (!model.jsbsim || ws.contacts.row_count == 0) return;
+  jsbsim_contact_friction(model, earth, x, ws.contacts, ev);
+  newton_euler(model, x, idot_w, ev);
 }
 
 // The rotation of a quaternion of any non-zero length (an integrator's stage does not keep it unit):
@@ -149,7 +160,7 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
     tank_drain_rates(model, x, ev.fuel_flow_kgps.data(), ev.tank_rate_kgps.data());
     idot_w = inertia_rate(model, ev.mass, ev.tank_rate_kgps.data()) * x.w_IB_B();
   }
-  newton_euler(model, x, idot_w, ev);
+  accelerations(model, env.earth, x, idot_w, ws, ev);
 }
 
 // `whole`: everything an output may read (evaluate()); otherwise what the derivative reads.
@@ -185,7 +196,7 @@ void evaluate_instant(const AircraftModel& model, const Environment& env, const 
     ev.f_thrust_B = redo.f_thrust_B;
     ev.m_thrust_B = redo.m_thrust_B;
     jsbsim_wrench(model, env, x, t, alpha_dot, ws, ev);
-    newton_euler(model, x, idot_w, ev);
+    accelerations(model, env.earth, x, idot_w, ws, ev);
     return;
   }
   ws.clamped_lookups += ws.clamped_lookups - clamps_before - ev.aero_alpha_dot_clamps;

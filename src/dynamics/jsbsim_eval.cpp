@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fdmkit/dynamics/fcs_run.hpp"
+#include "fdmkit/dynamics/jsbsim_contacts.hpp"
 #include "fdmkit/dynamics/jsbsim_propulsion.hpp"
 #include "fdmkit/env/atmosphere.hpp"
 #include "fdmkit/model/jsbsim_model.hpp"
@@ -413,14 +414,15 @@ void jsbsim_wrench(const AircraftModel& model, const Environment& env, const Sta
   }
 
   // The contacts (FGGroundReactions after FGAerodynamics), following the FCS's brake, steering
-  // and gear commands; strut functions run on this instant's array.
+  // and gear commands; strut functions run on this instant's array. Their normal forces here,
+  // their friction once the accelerations are known (jsbsim_contacts.hpp).
   if (!model.gear.empty()) {
     const Vec3 w_EB_B = x.w_IB_B() - R_BI * env.earth.omega_IE_I();
     const Controls gear_u = jsbsim_contact_controls(model, x, ev.surfaces);
     const StrutContext ctx{&jm, v.data(), &ws.clamped_lookups};
     const GearNormalFunction struts{strut_normal_n, &ctx};
-    gear_wrench(model, cg, ev.R_IN.transpose() * ev.R_IB, ev.height_agl, ev.v_EB_N, w_EB_B, gear_u, ev.gear,
-                jm.struts.empty() ? nullptr : &struts);
+    jsbsim_contacts(model, cg, ev.R_IN.transpose() * ev.R_IB, ev.height_agl, ev.v_EB_N, w_EB_B, gear_u,
+                    jm.struts.empty() ? nullptr : &struts, ws.contacts, ev.gear);
   }
 }
 

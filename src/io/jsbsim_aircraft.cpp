@@ -174,6 +174,7 @@ struct Reader {
   }
 
   void ground_reactions(const JsbFile& f, const pugi::xml_node& g) {
+    jm.frame_dt_s = opts.dt_s;
     for (pugi::xml_node c : g.children()) {
       if (c.type() != pugi::node_element) continue;
       if (std::strcmp(c.name(), "contact") != 0) { unsupported(f, c, "only <contact> elements are supported in ground_reactions"); continue; }
@@ -193,22 +194,35 @@ struct Reader {
           if (c.child(k)) notice(f, c.child(k), std::string(k) + " is not used: the contact's strut_force gives its force, as in JSBSim");
         pending_struts.push_back({&f, fn, static_cast<int>(model.gear.size())});
       } else {
-        gc.spring = jsb_child_number(f, c, "spring_coeff", JsbDim::Spring, "LBS/FT", 0.0, true);
-        gc.damping = jsb_child_number(f, c, "damping_coeff", JsbDim::Damping, "LBS/FT/SEC", 0.0);
+        // A STRUCTURE without them: FGLGear's defaults, the empty weight's number in LBS/FT and
+        // LBS/FT/SEC (filled in once <mass_balance> is read: NaN until then).
+        const bool structure = type == "STRUCTURE";
+        for (const char* k : {"spring_coeff", "damping_coeff", "damping_coeff_rebound"})
+          if (c.child(k) && std::string(c.child(k).attribute("type").value()) == "SQUARE")
+            unsupported(f, c.child(k), std::string(k) + " of type SQUARE (FGLGear's square-law damping) is not supported: linear only");
+        gc.spring = jsb_child_number(f, c, "spring_coeff", JsbDim::Spring, "LBS/FT", NAN, !structure);
+        gc.damping = jsb_child_number(f, c, "damping_coeff", JsbDim::Damping, "LBS/FT/SEC", structure ? NAN : 0.0);
         gc.rebound_damping = jsb_child_number(f, c, "damping_coeff_rebound", JsbDim::Damping, "LBS/FT/SEC", gc.damping);
       }
-      const double mu_s = jsb_child_number(f, c, "static_friction", JsbDim::None, nullptr, 0.0);
-      const double mu_d = jsb_child_number(f, c, "dynamic_friction", JsbDim::None, nullptr, mu_s);
-      // fdmkit's tyre has one sliding coefficient: JSBSim's dynamic friction (the one that acts
-      // while the tyre slides, which is how contacts spend their time in these runs).
-      gc.static_friction = mu_d;
-      gc.rolling_friction = jsb_child_number(f, c, "rolling_friction", JsbDim::None, nullptr, 0.0);
+      // FGLGear's terms (src/dynamics/jsbsim_contacts.cpp). A STRUCTURE's friction defaults to 1.
+      JsbsimModel::Contact jc;
+      jc.structure = type == "STRUCTURE";
+      const double mu_default = jc.structure ? 1.0 : 0.0;
+      jc.static_friction = jsb_child_number(f, c, "static_friction", JsbDim::None, nullptr, mu_default);
+      jc.dynamic_friction = jsb_child_number(f, c, "dynamic_friction", JsbDim::None, nullptr, mu_default);
+      jc.rolling_friction = jsb_child_number(f, c, "rolling_friction", JsbDim::None, nullptr, 0.0);
+      gc.static_friction = jc.static_friction;
+      gc.rolling_friction = jc.rolling_friction;
       gc.max_steer = jsb_child_number(f, c, "max_steer", JsbDim::Angle, "DEG", 0.0);
-      gc.steerable = gc.max_steer != 0.0;
+      // FGLGear: max_steer 360 deg (without <castered>) or a non-zero <castered> casters the wheel.
+      const pugi::xml_node castered = c.child("castered");
+      jc.castered = castered ? jsb_number(f, castered, JsbDim::None, nullptr) != 0.0
+                             : std::abs(gc.max_steer - 2.0 * M_PI) < 1e-9;
+      gc.steerable = gc.max_steer != 0.0 && !jc.castered;
       const std::string brake = jsb_text(c.child("brake_group"));
       gc.jsbsim_commands = true;
       // FGLGear: the braked coefficient is the static one (rolling * (1 - b) + static * b).
-      gc.brake_friction = mu_s;
+      gc.brake_friction = jc.static_friction;
       if (brake == "LEFT") gc.brake = BrakeGroup::Left;
       else if (brake == "RIGHT") gc.brake = BrakeGroup::Right;
       else if (brake == "CENTER" || brake == "NOSE" || brake == "TAIL") gc.brake = BrakeGroup::Center;  // FGLGear's mapping
@@ -220,11 +234,12 @@ struct Reader {
         const std::string n = k.name();
         static const char* known[] = {"location", "spring_coeff", "damping_coeff", "damping_coeff_rebound", "static_friction",
                                       "dynamic_friction", "rolling_friction", "max_steer", "brake_group", "retractable",
-                                      "strut_force"};
+                                      "strut_force", "castered"};
         if (std::none_of(std::begin(known), std::end(known), [&](const char* s) { return n == s; }))
           unsupported(f, k, "unknown contact element");
       }
       model.gear.push_back(gc);
+      jm.contacts.push_back(jc);
     }
   }
 
@@ -501,6 +516,16 @@ struct Reader {
     }
     if (!have_metrics) jsb_fail(f, root, "missing <metrics>");
     if (!have_mass) jsb_fail(f, root, "missing <mass_balance>");
+    {
+      // FGLGear's STRUCTURE defaults: spring and damping of the empty weight's number (lbs).
+      const double w_lbs = model.empty_mass.mass / 0.45359237;
+      const double spring = w_lbs * 4.4482216152605 / 0.3048, damping = spring;
+      for (GearContact& g : model.gear) {
+        if (std::isnan(g.spring)) g.spring = spring;
+        if (std::isnan(g.damping)) g.damping = damping;
+        if (std::isnan(g.rebound_damping)) g.rebound_damping = g.damping;
+      }
+    }
     fcs_builder.declare(fcs_channels);
     compile_aero();
     for (const Pending& p : pending_functions) tape.function(*p.f, p.fn, p.dst);

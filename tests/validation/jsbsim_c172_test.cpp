@@ -162,6 +162,68 @@ TEST_F(JsbsimC172, C1723StartsItsEngineAndRollsWithJsbsimsThrust) {
   }
 }
 
+// The take-off of a runway script: the lift-off (the first row after the brake release from
+// which the gear force stays zero for 5 s) and the ground roll (the horizontal distance from the
+// brake release to the lift-off, from the latitude and longitude with WGS 84's radii of
+// curvature), in fdmkit's CSV and JSBSim's.
+struct Takeoff { double liftoff_s = -1.0, roll_m = 0.0; };
+Takeoff takeoff(const testing::CsvTable& t, const std::string& time, const std::string& fz, const std::string& lat,
+                const std::string& lon, double release_s) {
+  const auto ts = t.values(time), f = t.values(fz), la = t.values(lat), lo = t.values(lon);
+  Takeoff r;
+  std::size_t i0 = 0;
+  while (i0 + 1 < ts.size() && ts[i0] < release_s - 1e-9) ++i0;
+  for (std::size_t i = i0; i < ts.size() && r.liftoff_s < 0.0; ++i) {
+    bool off = true;
+    for (std::size_t j = i; j < ts.size() && ts[j] <= ts[i] + 5.0; ++j) off = off && f[j] == 0.0;
+    if (!off) continue;
+    const double a = 6378137.0, e2 = 6.69437999014e-3, deg = M_PI / 180.0;
+    const double s = std::sin(la[i0] * deg), w = 1.0 - e2 * s * s;
+    const double north = a * (1.0 - e2) / std::pow(w, 1.5) * (la[i] - la[i0]) * deg;
+    const double east = a / std::sqrt(w) * std::cos(la[i0] * deg) * (lo[i] - lo[i0]) * deg;
+    r = {ts[i], std::hypot(north, east)};
+  }
+  return r;
+}
+
+// c1723's take-off roll (brakes off at 3 s, rotation at 51 kt under the heading hold, which
+// steers the nose wheel against the propeller's torque): the heading, the speed and the lift-off
+// against JSBSim's. The channels' bands are check()'s (twice the RK4-Euler spread); the
+// lift-off's: twice fdmkit's RK4-Euler spread plus one output row (0.1 s: either file resolves
+// it to a row), the roll's: twice its spread plus the distance of one row at the lift-off speed.
+TEST_F(JsbsimC172, C1723RollsAndLiftsOffAsJsbsim) {
+  const std::vector<Channel> all = flight_channels();
+  check("c1723", 3.0, 24.0, {all[1], all[4]});
+  const testing::CsvTable rk4 = fly("c1723", IntegratorKind::RK4, 40.0), euler = fly("c1723", IntegratorKind::Euler, 40.0);
+  const testing::CsvTable ref = testing::read_csv(kJsbsim + "/out/c1723.csv");
+  const Takeoff a = takeoff(rk4, "time_s", "forces/fbz-gear-lbs", "lat_deg", "lon_deg", 3.0);
+  const Takeoff b = takeoff(euler, "time_s", "forces/fbz-gear-lbs", "lat_deg", "lon_deg", 3.0);
+  const Takeoff j = takeoff(ref, "Time", "/fdm/jsbsim/forces/fbz-gear-lbs", "/fdm/jsbsim/position/lat-geod-deg",
+                            "/fdm/jsbsim/position/long-gc-deg", 3.0);
+  ASSERT_GT(a.liftoff_s, 0.0);
+  ASSERT_GT(j.liftoff_s, 0.0);
+  const double v_lift = at_time(rk4.values("time_s"), rk4.values("tas_mps"), a.liftoff_s);
+  EXPECT_NEAR(a.liftoff_s, j.liftoff_s, 2.0 * std::abs(a.liftoff_s - b.liftoff_s) + 0.1);
+  EXPECT_NEAR(a.roll_m, j.roll_m, 2.0 * std::abs(a.roll_m - b.roll_m) + 0.1 * v_lift);
+}
+
+// B747_script1's take-off roll (engines spooled up from rest, no brakes, rotation by the
+// script's elevator): the lift-off and the ground roll from the start, with C1723's bands.
+TEST_F(JsbsimC172, B747LiftsOffAsJsbsim) {
+  const testing::CsvTable rk4 = fly("B747_script1", IntegratorKind::RK4, 125.0);
+  const testing::CsvTable euler = fly("B747_script1", IntegratorKind::Euler, 125.0);
+  const testing::CsvTable ref = testing::read_csv(kJsbsim + "/out/B747_script1.csv");
+  const Takeoff a = takeoff(rk4, "time_s", "forces/fbz-gear-lbs", "lat_deg", "lon_deg", 0.0);
+  const Takeoff b = takeoff(euler, "time_s", "forces/fbz-gear-lbs", "lat_deg", "lon_deg", 0.0);
+  const Takeoff j = takeoff(ref, "Time", "/fdm/jsbsim/forces/fbz-gear-lbs", "/fdm/jsbsim/position/lat-geod-deg",
+                            "/fdm/jsbsim/position/long-gc-deg", 0.0);
+  ASSERT_GT(a.liftoff_s, 0.0);
+  ASSERT_GT(j.liftoff_s, 0.0);
+  const double v_lift = at_time(rk4.values("time_s"), rk4.values("tas_mps"), a.liftoff_s);
+  EXPECT_NEAR(a.liftoff_s, j.liftoff_s, 2.0 * std::abs(a.liftoff_s - b.liftoff_s) + 0.1);
+  EXPECT_NEAR(a.roll_m, j.roll_m, 2.0 * std::abs(a.roll_m - b.roll_m) + 0.1 * v_lift);
+}
+
 // c172_runway_at_rest_cg_shift: dropped from 4.6 ft onto its gear (the right main a
 // strut_force), then a 310 lbs point mass moves the CG forward at 1.5 s; compared once the
 // vertical motion has settled (1.0-1.4 s, the pitch still settling: 0.52 deg in JSBSim, 0.61 in

@@ -84,13 +84,46 @@ struct Evaluation {
 // Per-simulation scratch and counters of numerical trouble (the hot loop never throws). `ev` is
 // the evaluation derivatives() fills; `scratch` serves the evaluations between steps (turbulence,
 // triggers, outputs), so neither is built anew per call.
+// A JSBSim aircraft's contacts between their normal forces and the friction resolution
+// (src/dynamics/jsbsim_contacts.cpp): one row per friction direction of a contact on the ground
+// (FGLGear's Lagrange multipliers), and FGLGear's memory (the slip and castered steering angles
+// held while the wheel stands still, the multipliers that start the next resolution).
+struct JsbFrictionRow {
+  Vec3 dir_B = Vec3::Zero();  // the force's direction, body axes (unit)
+  Vec3 arm_B = Vec3::Zero();  // from the CG to the tyre's contact patch, body axes, m
+  double lo = 0.0, hi = 0.0;  // bounds of the force along dir_B, N
+  int memory = -1;            // index into JsbContactScratch::lambda
+};
+struct JsbContactScratch {
+  std::vector<double> slip_deg;    // per contact: FGLGear's WheelSlip, deg
+  std::vector<double> caster_rad;  // per contact: a castered wheel's steering angle
+  std::vector<double> lambda;      // per contact: roll, side and dynamic multipliers, N
+  std::vector<JsbFrictionRow> rows;
+  int row_count = 0;               // rows of this instant
+  std::vector<double> a, rhs;      // the resolution's matrix and right-hand side
+  // JSBSim's trim status: the compression speed is zero and the friction holds the accelerations
+  // alone (FGTrim suspends the integration: dt = 0). Set by the JSBSim trim's own workspace.
+  bool trimming = false;
+  void size_for(std::size_t contacts) {
+    if (slip_deg.size() == contacts) return;
+    slip_deg.assign(contacts, 0.0);
+    caster_rad.assign(contacts, 0.0);
+    lambda.assign(3 * contacts, 0.0);
+    rows.assign(2 * contacts, JsbFrictionRow{});
+    a.assign(4 * contacts * contacts, 0.0);
+    rhs.assign(2 * contacts, 0.0);
+  }
+};
+
 struct Workspace {
   Workspace() = default;
   // Sized for `model`: the first evaluation then allocates nothing either.
   explicit Workspace(const AircraftModel& model) {
     ev.size_for(model);
     scratch.size_for(model);
+    if (model.jsbsim) contacts.size_for(model.gear.size());
   }
+  JsbContactScratch contacts;  // a JSBSim aircraft's (unused otherwise)
   std::uint64_t clamped_lookups = 0;
   std::uint64_t evaluations = 0;
   Evaluation ev;

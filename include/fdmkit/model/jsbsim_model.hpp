@@ -147,6 +147,21 @@ struct JsbsimModel {
     std::vector<JsbSourceBinding> inputs;
   };
   std::vector<Strut> struts;
+  // FGLGear's terms of each contact (contacts[i] is AircraftModel::gear[i]), which
+  // src/dynamics/jsbsim_contacts.cpp uses instead of gear_wrench's tyre: the BOGEY's strut
+  // projection, its side force of the slip angle, the static friction held by FGAccelerations'
+  // resolution, a STRUCTURE's dynamic friction while it slides.
+  struct Contact {
+    bool structure = false;        // STRUCTURE: one coefficient in every direction
+    bool castered = false;         // the wheel turns to its own velocity (max_steer 360, <castered>)
+    double static_friction = 0.0;  // FGLGear's staticFCoeff (the side force's peak, the braked coefficient)
+    double dynamic_friction = 0.0; // a sliding STRUCTURE's
+    double rolling_friction = 0.0;
+  };
+  std::vector<Contact> contacts;
+  // The script's frame: FGLGear limits the compression speed to compression / dt and
+  // FGAccelerations' friction stops the contact points within one frame. 0: not given (1/120 s).
+  double frame_dt_s = 0.0;
 
   // Slots fdmkit writes back for logging and reads (JSBSim's fcs/... positions), -1 if absent.
   struct Outputs {
