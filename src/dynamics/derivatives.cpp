@@ -130,6 +130,15 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   const Vec3 w_AB_B = x.w_IB_B() - R_BI * omega_IE_I - turb_w;  // the air mass turns with the Earth
   ev.atmosphere = env.atmosphere.at_geometric(ev.geodetic.alt);
   ev.air = air_data(v_AB_B, w_AB_B, ev.atmosphere.density, ev.atmosphere.sound_speed);
+  if (model.jsbsim) {
+    // FGAuxiliary: alpha and beta are zero below 0.001 ft/s of airspeed, alpha also below 0.001 ft/s
+    // in the body's x-z plane. An aircraft held at rest by its friction moves at 1e-10 m/s, whose
+    // atan2 is any angle (an F-16's FCS, which reads alpha at rest, would integrate it).
+    constexpr double kFt = 0.3048;
+    const double uw = std::hypot(v_AB_B.x(), v_AB_B.z());
+    if (!(ev.air.tas > 1e-3 * kFt)) ev.air.alpha = ev.air.beta = 0.0;
+    else if (!(uw >= 1e-3 * kFt)) ev.air.alpha = 0.0;
+  }
 
   // A DAVE-ML control law (if any) turns the pilot's controls into surface and throttle commands;
   // the actuators then move the surfaces towards them.

@@ -216,6 +216,27 @@ TEST_F(JsbsimC172, B747RollsAsJsbsimUpToItsLiftOff) {
   check("B747_script1", 0.0, 109.0, flight_channels());
 }
 
+// f16_test's take-off roll: at rest until the engine spools up (24 s), the elevator at -0.05 from
+// 15 s, no brakes; altitude, speed and attitude over the roll (the heading, which sits at
+// +-180 deg, is left out: interpolating its rows across the wrap is meaningless), then the
+// lift-off and the roll from the start, with C1723's bands. The lift-off follows the F-16's FCS,
+// whose g-load integrator runs at rest and reads alpha there (zero at rest, as FGAuxiliary sets it).
+TEST_F(JsbsimC172, F16TestRollsAndLiftsOffAsJsbsim) {
+  const std::vector<Channel> all = flight_channels();
+  check("f16_test", 0.0, 50.5, {all[0], all[1], all[2], all[3]});
+  const testing::CsvTable rk4 = fly("f16_test", IntegratorKind::RK4, 60.0), euler = fly("f16_test", IntegratorKind::Euler, 60.0);
+  const testing::CsvTable ref = testing::read_csv(kJsbsim + "/out/f16_test.csv");
+  const Takeoff a = takeoff(rk4, "time_s", "forces/fbz-gear-lbs", "lat_deg", "lon_deg", 0.0);
+  const Takeoff b = takeoff(euler, "time_s", "forces/fbz-gear-lbs", "lat_deg", "lon_deg", 0.0);
+  const Takeoff j = takeoff(ref, "Time", "/fdm/jsbsim/forces/fbz-gear-lbs", "/fdm/jsbsim/position/lat-geod-deg",
+                            "/fdm/jsbsim/position/long-gc-deg", 0.0);
+  ASSERT_GT(a.liftoff_s, 0.0);
+  ASSERT_GT(j.liftoff_s, 0.0);
+  const double v_lift = at_time(rk4.values("time_s"), rk4.values("tas_mps"), a.liftoff_s);
+  EXPECT_NEAR(a.liftoff_s, j.liftoff_s, 2.0 * std::abs(a.liftoff_s - b.liftoff_s) + 0.1);
+  EXPECT_NEAR(a.roll_m, j.roll_m, 2.0 * std::abs(a.roll_m - b.roll_m) + 0.1 * v_lift);
+}
+
 // c172_runway_at_rest_cg_shift: dropped from 4.6 ft onto its gear (the right main a
 // strut_force), then a 310 lbs point mass moves the CG forward at 1.5 s; compared once the
 // vertical motion has settled (1.0-1.4 s, the pitch still settling: 0.51 deg in JSBSim, 0.56 in
