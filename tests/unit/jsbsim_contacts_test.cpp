@@ -116,9 +116,11 @@ TEST(JsbsimContacts, ASlidingStructureStopsAtTheCoulombDistanceAndStays) {
   EXPECT_NEAR(ev.geodetic.alt, rest_alt_m(), 0.01);
   const Vec3 r1 = sim.state().r_I();
   EXPECT_NEAR((r1 - r0).norm(), v0 * v0 / (2.0 * mu * kG), 0.02 * v0 * v0 / (2.0 * mu * kG));
-  EXPECT_LT(ground_speed(sim), 1e-6);
+  // Then it stays: the tyres hold, and the CG moves only as the body still rocks in pitch on its
+  // struts (q times the 4 ft to the ground: micrometres).
+  EXPECT_LT(ground_speed(sim), 1e-4);
   for (int k = 0; k < 240; ++k) ASSERT_EQ(sim.step(), StepStatus::Ok);  // 2 s more: it has not moved
-  EXPECT_LT((sim.state().r_I() - r1).norm(), 1e-6);
+  EXPECT_LT((sim.state().r_I() - r1).norm(), 1e-4);
 }
 
 TEST(JsbsimContacts, ARollingBogeyDeceleratesByItsRollingFriction) {
@@ -152,8 +154,11 @@ TEST(JsbsimContacts, BrakesHoldAPushBelowTheStaticFrictionWithoutCreeping) {
   for (int k = 0; k < 600; ++k) ASSERT_EQ(sim.step(), StepStatus::Ok);  // 5 s more
   EXPECT_LT((sim.state().r_I() - r0).norm(), 1e-6);
   EXPECT_LT(ground_speed(sim), 1e-6);
-  // The gear holds the push exactly: horizontal gear force = -push.
-  EXPECT_NEAR(sim.evaluate_now().gear.f_B.x() / kLbf, -0.2 * kWeightLbs, 0.01 * 0.2 * kWeightLbs);
+  // The gear holds the push: its horizontal force (NED: the body's small pitch tilts the normal
+  // force into body x) is minus the push's, 0.2 W cos(theta) with theta well under a degree.
+  const Evaluation held = sim.evaluate_now();
+  const Vec3 f_N = held.R_IN.transpose() * held.R_IB * held.gear.f_B;
+  EXPECT_NEAR(f_N.head<2>().norm() / kLbf, 0.2 * kWeightLbs, 0.01 * 0.2 * kWeightLbs);
 
   State y = sim.state();
   double* w = jsbsim_properties(*model, y);
