@@ -8,6 +8,7 @@
 
 #include "fdmkit/dynamics/actuators.hpp"
 #include "fdmkit/dynamics/daveml_eval.hpp"
+#include "fdmkit/dynamics/jsbsim_contacts.hpp"
 #include "fdmkit/dynamics/jsbsim_eval.hpp"
 #include "fdmkit/dynamics/fcs_commands.hpp"
 #include "fdmkit/dynamics/mass_state.hpp"
@@ -61,6 +62,16 @@ void newton_euler(const AircraftModel& model, const State& x, const Vec3& idot_w
   Vec3 h_dot = moment - w.cross(mp.inertia_B * w);
   if (!model.tanks.empty()) h_dot -= idot_w;
   ev.w_dot_B = mp.inertia_inv_B * h_dot;
+}
+
+// The accelerations; a JSBSim aircraft's contact friction then comes from them (FGAccelerations
+// resolves it after the other forces' accelerations) and is added before they are taken again.
+void accelerations(const AircraftModel& model, const EarthModel& earth, const State& x, const Vec3& idot_w,
+                   Workspace& ws, Evaluation& ev) {
+  newton_euler(model, x, idot_w, ev);
+  if (!model.jsbsim || ws.contacts.row_count == 0) return;
+  jsbsim_contact_friction(model, earth, x, ws.contacts, ev);
+  newton_euler(model, x, idot_w, ev);
 }
 
 // The rotation of a quaternion of any non-zero length (an integrator's stage does not keep it unit):
@@ -132,6 +143,15 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
   const Vec3 w_AB_B = x.w_IB_B() - R_BI * omega_IE_I - turb_w;  // the air mass turns with the Earth
   ev.atmosphere = env.atmosphere.at_geometric(ev.geodetic.alt);
   ev.air = air_data(v_AB_B, w_AB_B, ev.atmosphere.density, ev.atmosphere.sound_speed);
+  if (model.jsbsim) {
+    // FGAuxiliary: alpha and beta are zero below 0.001 ft/s of airspeed, alpha also below 0.001 ft/s
+    // in the body's x-z plane. An aircraft held at rest by its friction moves at 1e-10 m/s, whose
+    // atan2 is any angle (an F-16's FCS, which reads alpha at rest, would integrate it).
+    constexpr double kFt = 0.3048;
+    const double uw = std::hypot(v_AB_B.x(), v_AB_B.z());
+    if (!(ev.air.tas > 1e-3 * kFt)) ev.air.alpha = ev.air.beta = 0.0;
+    else if (!(uw >= 1e-3 * kFt)) ev.air.alpha = 0.0;
+  }
 
   // A DAVE-ML control law (if any) turns the pilot's controls into surface and throttle commands;
   // the actuators then move the surfaces towards them.
@@ -163,7 +183,7 @@ void evaluate_with_alpha_dot(const AircraftModel& model, const Environment& env,
     tank_drain_rates(model, x, ev.fuel_flow_kgps.data(), ev.tank_rate_kgps.data());
     idot_w = inertia_rate(model, ev.mass, ev.tank_rate_kgps.data()) * x.w_IB_B();
   }
-  newton_euler(model, x, idot_w, ev);
+  accelerations(model, env.earth, x, idot_w, ws, ev);
 }
 
 // `whole`: everything an output may read (evaluate()); otherwise what the derivative reads.
@@ -199,7 +219,7 @@ void evaluate_instant(const AircraftModel& model, const Environment& env, const 
     ev.f_thrust_B = redo.f_thrust_B;
     ev.m_thrust_B = redo.m_thrust_B;
     jsbsim_wrench(model, env, x, t, alpha_dot, ws, ev);
-    newton_euler(model, x, idot_w, ev);
+    accelerations(model, env.earth, x, idot_w, ws, ev);
     return;
   }
   ws.clamped_lookups += ws.clamped_lookups - clamps_before - ev.aero_alpha_dot_clamps;
