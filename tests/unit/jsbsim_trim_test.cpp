@@ -128,7 +128,8 @@ const char* kGear = R"(<ground_reactions>
   </ground_reactions>)";
 
 std::string write(const std::string& name, bool gear) {
-  const fs::path dir = fs::temp_directory_path() / "fdmkit_jsbsim_trim" / name;
+  // One folder per process: ctest runs the tests of this file side by side, each writing its aircraft.
+  const fs::path dir = fs::temp_directory_path() / ("fdmkit_jsbsim_trim_" + std::to_string(::getpid())) / name;
   fs::create_directories(dir);
   std::string text = kAircraft;
   text.replace(text.find("GEAR"), 4, gear ? kGear : "");
@@ -393,7 +394,7 @@ TEST(JsbsimTrim, PullUpAtOneGIsTheLevelTrim) {
 
 // A JSBSim root holding the aircraft, an initialisation file and a script that trims.
 std::string write_script(const std::string& name, const std::string& events) {
-  const fs::path root = fs::temp_directory_path() / "fdmkit_jsbsim_trim_scripts" / name;
+  const fs::path root = fs::temp_directory_path() / ("fdmkit_jsbsim_trim_scripts_" + std::to_string(::getpid())) / name;
   fs::create_directories(root / "aircraft" / "trimmer");
   fs::create_directories(root / "scripts");
   std::string text = kAircraft;
