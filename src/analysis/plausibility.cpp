@@ -81,7 +81,8 @@ PlausibilityReport check_plausibility(const AircraftModel& model, double alpha, 
   }
 
   const bool dave_thrust = model.daveml && model.daveml->propulsion;
-  if (model.engines.empty() && !dave_thrust && sd.valid)  // an aeroplane (it has a lift slope)
+  const bool jsbsim_thrust = model.jsbsim && !model.jsbsim->propulsion.engines.empty();  // a JSBSim <propulsion>
+  if (model.engines.empty() && !dave_thrust && !jsbsim_thrust && sd.valid)  // an aeroplane (it has a lift slope)
     warn("engine", "no [[engine]] and no DAVE-ML propulsion: the model has no thrust (if this is not a glider "
                    "or a projectile, was the file cut off?)");
 

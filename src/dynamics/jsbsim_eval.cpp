@@ -6,6 +6,7 @@
 
 #include "fdmkit/dynamics/fcs_run.hpp"
 #include "fdmkit/dynamics/jsbsim_propulsion.hpp"
+#include "fdmkit/model/jsbsim_wind.hpp"
 #include "fdmkit/env/atmosphere.hpp"
 #include "fdmkit/model/jsbsim_model.hpp"
 
@@ -249,6 +250,9 @@ const JsbsimPropeller* propeller_of(const JsbsimPropulsion& p, const JsbsimEngin
   switch (e.kind) {
     case JsbEngineKind::Piston: return &p.pistons[static_cast<std::size_t>(e.index)].propeller;
     case JsbEngineKind::Electric: return &p.electrics[static_cast<std::size_t>(e.index)].propeller;
+    case JsbEngineKind::Turboprop: return &p.turboprops[static_cast<std::size_t>(e.index)].propeller;
+    case JsbEngineKind::Turbine:
+      return e.turbine_propeller >= 0 ? &p.turbine_propellers[static_cast<std::size_t>(e.turbine_propeller)] : nullptr;
     default: return nullptr;
   }
 }
@@ -515,6 +519,7 @@ void jsbsim_sample(const AircraftModel& model, const Environment& env, const Con
   // The accelerations of this state's derivative, held for the frame (JSBSim's FCS and its
   // aerodynamics read those of the previous frame's forces: here the frame start's).
   for (const JsbSourceBinding& b : jm.frame_sources) v[b.slot] = source_value(b, in);
+  jsbsim_wind_getters(jm, v);  // FGWinds::Run: psiw-rad and wind-mag-fps of the steady wind
   if (!trimming) cosine_gust_frame(jm.cosine_gust, ev, t, v);  // FGWinds: held over the frame's step
   // The aerodynamics once more, so that their functions' values are held for the flight-control
   // system and the script (JSBSim's order within a frame), then one frame of the flight-control

@@ -289,7 +289,213 @@ JsbsimThrusterOutput steady_state(const Frame& one_frame) {
   return out;
 }
 
+// FGTurboProp's members for one Calculate, loaded from and stored to the property slots; each
+// phase function follows FGTurboProp's of the same name.
+struct Turboprop {
+  using Phase = JsbTurbopropPhase;
+  const JsbsimTurbopropPropeller& u;
+  double* v;
+  double qbar, tat_c, dt;
+  bool starved;
+
+  const JsbsimTurboprop& e = u.engine;
+  Phase phase = Phase::Off;
+  bool running = false, starter = false, cutoff = true;
+  double n1 = 0, hp = 0, itt = 0, eng_t = 0, oil_t = 0, oil_p = 0, ff_pph = 0, start_time = -1, comb = 1, rpm = 0,
+         throttle = 0;
+
+  void load() {
+    const auto& s = e.state;
+    phase = static_cast<Phase>(static_cast<int>(v[s.phase]));
+    running = v[s.running] > 0.0, starter = v[s.starter] > 0.0, cutoff = v[s.cutoff] > 0.0;
+    n1 = v[s.n1], itt = v[s.itt_c], eng_t = v[s.engtemp_c], oil_t = v[s.oil_temp_degK], oil_p = v[s.oil_pressure_psi];
+    ff_pph = v[s.fuel_flow_pph], start_time = v[s.start_time_s], comb = v[s.combustion_efficiency];
+  }
+  void store() const {
+    const auto& s = e.state;
+    v[s.phase] = static_cast<double>(static_cast<int>(phase));
+    v[s.running] = running ? 1.0 : 0.0, v[s.starter] = starter ? 1.0 : 0.0, v[s.cutoff] = cutoff ? 1.0 : 0.0;
+    v[s.n1] = n1, v[s.power_hp] = hp, v[s.itt_c] = itt, v[s.engtemp_c] = eng_t, v[s.oil_temp_degK] = oil_t;
+    v[s.oil_pressure_psi] = oil_p, v[s.fuel_flow_pph] = ff_pph, v[s.start_time_s] = start_time;
+    v[s.combustion_efficiency] = comb;
+  }
+  double seek(double x, double target, double accel, double decel) const {
+    if (x > target) return std::max(x - dt * decel, target);
+    if (x < target) return std::min(x + dt * accel, target);
+    return x;
+  }
+  // FGTurboProp::ExpSeek: a first-order lag toward target, time constant accel_tau rising.
+  double exp_seek(double x, double target, double accel_tau, double decel_tau) const {
+    if (x > target) return (x - target) * std::exp(-dt / decel_tau) + target;
+    if (x < target) return (target - x) * (1.0 - std::exp(-dt / accel_tau)) + x;
+    return x;
+  }
+  double oil_pressure() const { return (n1 / 100.0 * 0.25 + (0.1 - (oil_t - 273.15) * 0.1 / 80.0) * n1 / 100.0) / 7692.0e-6; }
+  double table_power() const {
+    return std::min(jsbsim_curve(e.power_rpm_n1, rpm, n1) * v[e.in.power_vc], e.max_power_hp);
+  }
+  double itt_goal_off() const { return jsbsim_curve(e.itt_n1, n1, 0.1) + (n1 > 20.0 ? 0.0 : (20.0 - n1) / 20.0 * eng_t); }
+
+  double off() {
+    running = false;
+    ff_pph = seek(ff_pph, 0.0, 800.0, 800.0);
+    n1 = exp_seek(n1, qbar / 15.0, e.idle_max_delay_s * 2.5, e.idle_max_delay_s * 5.0);
+    oil_t = exp_seek(oil_t, 273.15 + tat_c, 400.0, 400.0);
+    eng_t = exp_seek(eng_t, tat_c, 300.0, 400.0);
+    itt = exp_seek(itt, itt_goal_off(), e.itt_delay_s, e.itt_delay_s * 1.2);
+    oil_p = oil_pressure();
+    return rpm > 5.0 ? -0.012 : 0.0;  // FGTurboProp's friction estimate of a turning propeller
+  }
+  double run() {
+    running = true, starter = false;
+    const double old_n1 = n1;
+    n1 = exp_seek(n1, e.idle_n1 + throttle * (e.max_n1 - e.idle_n1), e.idle_max_delay_s, e.idle_max_delay_s * 2.4);
+    const double power = table_power();
+    comb = jsbsim_curve(e.combustion_efficiency_n1, n1);
+    ff_pph = e.psfc / comb * power;
+    eng_t = exp_seek(eng_t, itt, 300.0, 400.0);
+    itt = exp_seek(itt, jsbsim_curve(e.itt_n1, (n1 - old_n1) * 300.0 + n1, 1.0), e.itt_delay_s, e.itt_delay_s * 1.2);
+    oil_p = oil_pressure();
+    oil_t = seek(oil_t, 353.15, 0.4 - n1 * 0.001, 0.04);
+    if (cutoff || starved) phase = Phase::Off;
+    return power;
+  }
+  double spin_up() {  // GeneratorPower is always on (fdmkit has no electrical system)
+    running = false;
+    ff_pph = 0.0;
+    n1 = exp_seek(n1, e.starter_n1, e.idle_max_delay_s * 6.0, e.idle_max_delay_s * 2.4);
+    eng_t = exp_seek(eng_t, tat_c, 300.0, 400.0);
+    itt = exp_seek(itt, itt_goal_off(), e.itt_delay_s, e.itt_delay_s * 1.2);
+    oil_t = exp_seek(oil_t, 273.15 + tat_c, 400.0, 400.0);
+    oil_p = oil_pressure();
+    const double power = table_power();
+    if (start_time >= 0.0) start_time += dt;
+    if (start_time > e.max_starting_time_s && e.max_starting_time_s > 0.0) {  // the start timed out
+      phase = Phase::Off;
+      start_time = -1.0;
+    }
+    return power;
+  }
+  double start() {
+    double power = 0.0;
+    if (n1 > 15.0 && !starved) {  // a start needs 15 % N1
+      const double old_n1 = n1;
+      if (n1 < e.idle_n1) {
+        power = table_power();
+        n1 = exp_seek(n1, e.idle_n1 * 1.1, e.idle_max_delay_s * 4.0, e.idle_max_delay_s * 2.4);
+        comb = jsbsim_curve(e.combustion_efficiency_n1, n1);
+        ff_pph = e.psfc / comb * power;
+        eng_t = exp_seek(eng_t, itt, 300.0, 400.0);
+        itt = exp_seek(itt, jsbsim_curve(e.itt_n1, (n1 - old_n1) * 300.0 + n1, 1.0), e.itt_delay_s, e.itt_delay_s * 1.2);
+        oil_p = oil_pressure();
+        oil_t = seek(oil_t, 353.15, 0.4 - n1 * 0.001, 0.04);
+      } else {
+        phase = Phase::Run;
+        running = true, starter = false;
+        ff_pph = 0.0;
+      }
+    } else {
+      phase = Phase::Off;
+      starter = false;
+    }
+    return power;
+  }
+
+  // FGTurboProp::Calculate up to the propeller: the shaft power, hp.
+  double calculate() {
+    throttle = get(v, e.in.throttle);
+    rpm = get(v, u.propeller.out.engine_rpm);
+    if (phase == Phase::Trim && dt > 0.0) {
+      if (running && !starved) {
+        phase = Phase::Run;
+        n1 = e.idle_n1;
+        oil_t = 366.0;
+        cutoff = false;
+      } else {
+        phase = Phase::Off;
+        cutoff = true;
+        itt = eng_t = tat_c;
+        oil_t = tat_c + 273.15;
+      }
+    }
+    if (!running && starter && phase == Phase::Off) {
+      phase = Phase::SpinUp;
+      if (start_time < 0.0) start_time = 0.0;
+    }
+    if (!running && !cutoff && n1 > 15.0) {
+      phase = Phase::Start;
+      start_time = -1.0;
+    }
+    if (cutoff && phase != Phase::SpinUp) phase = Phase::Off;
+    if (dt == 0.0) phase = Phase::Trim;
+    if (starved) phase = Phase::Off;
+    if (e.ielu_max_torque > 0.0) {  // the IELU holds the throttle back while the torque is too high
+      const auto& s = e.state;
+      const double old = v[s.old_throttle];
+      const bool intervening = v[s.ielu_intervent] > 0.0;
+      const double torque = get(v, u.propeller.out.torque_ftlb);
+      bool now = false;
+      if (std::abs(torque) > e.ielu_max_torque && throttle >= old) {
+        throttle = old - 0.1 * dt;
+        now = true;
+      } else if (intervening && throttle >= old) {
+        throttle = old + 0.05 * dt;
+        now = true;
+      }
+      v[s.ielu_intervent] = now ? 1.0 : 0.0;
+      v[s.old_throttle] = throttle;
+    }
+    switch (phase) {
+      case Phase::Off: return off();
+      case Phase::Run: return run();
+      case Phase::SpinUp: return spin_up();
+      case Phase::Start: return start();
+      case Phase::Trim: return 0.0;
+    }
+    return 0.0;
+  }
+};
+
+JsbsimThrusterOutput turboprop_frame(const JsbsimTurbopropPropeller& u, double* props, double inflow_fps, double qbar,
+                                     double tat_c, bool starved, double dt) {
+  Turboprop t{u, props, qbar, tat_c, dt, starved};
+  t.load();
+  t.hp = t.calculate();
+  t.store();
+  JsbsimThrusterOutput out = propeller_frame(u.propeller, props, t.hp, inflow_fps, dt);
+  out.fuel_flow_pps = t.ff_pph / 3600.0;
+  return out;
+}
+
 }  // namespace
+
+JsbsimThrusterOutput jsbsim_propeller_frame(const JsbsimPropeller& propeller, double* props, double hp,
+                                            double inflow_fps, double dt_s) {
+  return propeller_frame(propeller, props, hp, inflow_fps, dt_s);
+}
+
+JsbsimThrusterOutput jsbsim_turboprop_propeller_step(const JsbsimTurbopropPropeller& unit, double* props,
+                                                     double inflow_fps, double qbar_psf, double tat_c, bool starved,
+                                                     double dt_s, bool trimming) {
+  const JsbsimTurboprop& e = unit.engine;
+  const auto& s = e.state;
+  // propulsion/set-running written for this engine (FGPropulsion::InitRunning): throttle to 1, the
+  // engine running (FGTurboProp::InitRunning: cutoff off, the trim phase), then the steady state.
+  bool settle = trimming;
+  const double all = get(props, e.in.set_running_all);
+  if (e.in.set_running_all >= 0 && all != get(props, s.last_set_running_all)) {
+    put(props, s.last_set_running_all, all);
+    if (all == -1.0 || (all >= 0.0 && static_cast<int>(all) == unit.index)) {
+      for (int slot : {e.in.throttle, e.in.throttle_cmd}) put(props, slot, 1.0);
+      put(props, s.running, 1.0);
+      put(props, s.cutoff, 0.0);
+      put(props, s.phase, static_cast<double>(static_cast<int>(JsbTurbopropPhase::Trim)));
+      settle = true;
+    }
+  }
+  if (!settle) return turboprop_frame(unit, props, inflow_fps, qbar_psf, tat_c, starved, dt_s);
+  return steady_state([&] { return turboprop_frame(unit, props, inflow_fps, qbar_psf, tat_c, starved, 0.5); });
+}
 
 JsbsimThrusterOutput jsbsim_piston_propeller_step(const JsbsimPistonPropeller& unit, double* props,
                                                   double inflow_fps, bool fuel_available, double dt_s,

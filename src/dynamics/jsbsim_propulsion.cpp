@@ -255,31 +255,90 @@ double thruster_thrust(const JsbsimEngine& e, const double* v, const JsbEngineAi
 }
 
 // FGPropulsion::ConsumeFuel: the feed tanks of the lowest priority that hold usable fuel share the
-// engine's need equally; none: the engine is starved.
-void consume_fuel(const JsbsimPropulsion& p, const JsbsimEngine& e, double* v, double fuel_flow_pps, double dt) {
-  int best = 0;
-  int count = 0;
-  for (int tank : e.feeds) {
-    const JsbsimTank& k = p.tanks[static_cast<std::size_t>(tank)];
-    const int pr = static_cast<int>(v[k.priority]);
-    if (pr <= 0 || k.oxidizer || !(v[k.contents] > k.unusable(v))) continue;
-    if (count == 0 || pr < best) { best = pr; count = 1; }
-    else if (pr == best) ++count;
-  }
-  v[e.starved] = count == 0 ? 1.0 : 0.0;
-  if (count == 0) return;
+// engine's need equally; none: the engine is starved. A rocket draws its oxidiser the same way from
+// its OXIDIZER feeds, and starves when it has such feeds and all are empty. fuel_need returns the
+// fuel flow (pps) and sets the oxidiser's; it runs only when the engine is fed (FGRocket's
+// CalcFuelNeed and CalcOxidizerNeed are not called for a starved engine).
+template <class Need>
+void consume_fuel(const JsbsimPropulsion& p, const JsbsimEngine& e, double* v, const Need& fuel_need, double dt) {
+  struct Feeds { int best = 0, count = 0; bool any = false; };
+  const auto feeds = [&](bool oxidizer) {
+    Feeds r;
+    for (int tank : e.feeds) {
+      const JsbsimTank& k = p.tanks[static_cast<std::size_t>(tank)];
+      const int pr = static_cast<int>(v[k.priority]);
+      if (pr <= 0 || k.oxidizer != oxidizer) continue;
+      r.any = true;
+      if (!(v[k.contents] > k.unusable(v))) continue;
+      if (r.count == 0 || pr < r.best) { r.best = pr; r.count = 1; }
+      else if (pr == r.best) ++r.count;
+    }
+    return r;
+  };
+  const auto drain = [&](const Feeds& f, bool oxidizer, double burn) {
+    const double per_tank = burn / f.count;
+    for (int tank : e.feeds) {
+      const JsbsimTank& k = p.tanks[static_cast<std::size_t>(tank)];
+      const double unusable = k.unusable(v);
+      if (static_cast<int>(v[k.priority]) != f.best || k.oxidizer != oxidizer || !(v[k.contents] > unusable)) continue;
+      double& c = v[k.contents];
+      c = c - per_tank >= unusable ? c - per_tank : std::min(c, unusable);  // FGTank::Drain
+    }
+  };
+  const bool rocket = e.kind == JsbEngineKind::Rocket;
+  const Feeds fuel = feeds(false);
+  const Feeds oxi = rocket ? feeds(true) : Feeds{};
+  const bool starved = fuel.count == 0 || (oxi.any && oxi.count == 0);
+  v[e.starved] = starved ? 1.0 : 0.0;
+  if (starved) return;
+  double oxidizer_pps = 0.0;
+  const double fuel_flow_pps = fuel_need(oxidizer_pps);
   v[e.fuel_flow_pps] = fuel_flow_pps;
   v[e.fuel_flow_gph] = fuel_flow_pps * 3600.0 / p.fuel_density_lbs_per_gal;
   const double burn = fuel_flow_pps * dt;
   v[e.fuel_used_lbs] += burn;
-  const double per_tank = burn / count;
-  for (int tank : e.feeds) {
-    const JsbsimTank& k = p.tanks[static_cast<std::size_t>(tank)];
-    const double unusable = k.unusable(v);
-    if (static_cast<int>(v[k.priority]) != best || k.oxidizer || !(v[k.contents] > unusable)) continue;
-    double& c = v[k.contents];
-    c = c - per_tank >= unusable ? c - per_tank : std::min(c, unusable);  // FGTank::Drain
+  drain(fuel, false, burn);
+  if (rocket && oxi.count > 0) drain(oxi, true, oxidizer_pps * dt);
+}
+
+// FGRocket::Calculate up to the thruster: the vacuum thrust, lbs, from the propellant the last
+// frame's draw expended (liquid) or the propellant burnt so far (solid, its thrust table).
+double rocket_vacuum_thrust(const JsbsimRocket& r, const JsbsimEngine& e, double* v, double dt) {
+  const double throttle = e.throttle_pos >= 0 ? v[e.throttle_pos] : 0.0;
+  const bool starved = v[e.starved] > 0.0;
+  const double flow = (v[r.fuel_expended] + v[r.oxidizer_expended]) / dt;
+  v[r.propellant_burnt] += v[r.fuel_expended] + v[r.oxidizer_expended];
+  if (r.isp_function >= 0) v[r.isp] = v[r.isp_function];
+  double vac = 0.0;
+  if (r.solid()) {
+    if ((throttle == 1.0 || v[r.burn_time] > 0.0) && !starved) {  // lit at full throttle, burns to the end
+      vac = jsbsim_curve(r.thrust_table, v[r.propellant_burnt]) * (1.0 + v[r.thrust_variation]) * (1.0 + v[r.isp_variation]);
+      if (v[r.burn_time] <= r.buildup_s && r.buildup_s > 0.0) vac *= std::sin(v[r.burn_time] / r.buildup_s * M_PI / 2.0);
+      v[r.burn_time] += dt;
+    }
+  } else if (throttle < r.min_throttle || starved) {
+    v[r.pct_power] = 0.0;
+    v[r.flameout] = 1.0;
+  } else {
+    v[r.pct_power] = throttle;
+    v[r.flameout] = 0.0;
+    vac = v[r.isp] * flow;
   }
+  v[r.vac_thrust] = vac;
+  return vac;
+}
+
+// FGRocket::CalcFuelNeed and CalcOxidizerNeed: the fuel flow, pps; the oxidiser's into oxidizer_pps.
+double rocket_fuel_need(const JsbsimRocket& r, double* v, double dt, double& oxidizer_pps) {
+  const double mxr = v[r.mixture_ratio];
+  double fuel = 0.0;
+  if (r.solid()) fuel = v[r.vac_thrust] / v[r.isp] / (1.0 + v[r.isp_variation]);
+  else fuel = r.prop_flow_max_pps / (1.0 + mxr) * v[r.pct_power];
+  oxidizer_pps = r.prop_flow_max_pps * mxr / (1.0 + mxr) * v[r.pct_power];
+  v[r.fuel_expended] = fuel * dt;
+  v[r.oxidizer_expended] = oxidizer_pps * dt;
+  v[r.oxi_flow_pps] = oxidizer_pps;
+  return fuel;
 }
 
 // FGTurbine::InitRunning (propulsion/set-running): running at the steady state of the throttle.
@@ -348,6 +407,11 @@ void jsbsim_propulsion_frame(const JsbsimPropulsion& p, double* v, const JsbEngi
   const double set_running = v[p.set_running];
   for (std::size_t i = 0; i < p.engines.size(); ++i) {
     const JsbsimEngine& e = p.engines[i];
+    if (e.kind == JsbEngineKind::Turboprop) {  // its set-running is handled in its step
+      const auto& st = p.turboprops[static_cast<std::size_t>(e.index)].engine.state;
+      if (starter_written) v[st.starter] = v[p.starter_cmd] != 0.0 ? 1.0 : 0.0;
+      if (cutoff_written) v[st.cutoff] = v[p.cutoff_cmd] != 0.0 ? 1.0 : 0.0;
+    }
     if (e.kind != JsbEngineKind::Turbine) continue;
     const JsbsimTurbine& t = p.turbines[static_cast<std::size_t>(e.index)];
     if (starter_written) v[t.starter] = v[p.starter_cmd] != 0.0 ? 1.0 : 0.0;
@@ -362,6 +426,21 @@ void jsbsim_propulsion_frame(const JsbsimPropulsion& p, double* v, const JsbEngi
       case JsbEngineKind::Turbine: {
         const JsbsimTurbine& t = p.turbines[static_cast<std::size_t>(e.index)];
         out = jsbsim_turbine_step(t, e, v, air, p.dt_s, trimming);
+        if (e.turbine_propeller >= 0) {  // FGTurbine's thrust is the propeller's power, ft lbs/s
+          const JsbsimPropeller& pr = p.turbine_propellers[static_cast<std::size_t>(e.turbine_propeller)];
+          const double hp = out.thrust_lbs / 550.0;
+          JsbsimThrusterOutput o = jsbsim_propeller_frame(pr, v, hp, inflow_fps(e, air), p.dt_s);
+          if (trimming) {  // the propeller's own steady state at that power (FGPropulsion::GetSteadyState)
+            double last = -1.0;
+            for (int j = 0, steady = 0; j < 6000 && steady <= 120; ++j) {
+              o = jsbsim_propeller_frame(pr, v, hp, inflow_fps(e, air), 0.5);
+              steady = std::abs(o.thrust_lbs - last) < 1e-4 ? steady + 1 : 0;
+              last = o.thrust_lbs;
+            }
+          }
+          out.thrust_lbs = o.thrust_lbs;
+          out.torque_lbsft = o.torque_lbsft;
+        }
         all_starter = all_starter && v[t.starter] > 0.0;
         all_cutoff = all_cutoff && v[t.cutoff] > 0.0;
         break;
@@ -375,6 +454,27 @@ void jsbsim_propulsion_frame(const JsbsimPropulsion& p, double* v, const JsbEngi
         all_cutoff = false;  // FGPiston has no cutoff
         break;
       }
+      case JsbEngineKind::Turboprop: {
+        const JsbsimTurbopropPropeller& u = p.turboprops[static_cast<std::size_t>(e.index)];
+        const JsbsimThrusterOutput o = jsbsim_turboprop_propeller_step(u, v, inflow_fps(e, air), air.qbar_psf, air.tat_c,
+                                                                       v[e.starved] > 0.0, p.dt_s, trimming);
+        out = {o.thrust_lbs, o.torque_lbsft, o.fuel_flow_pps};
+        all_starter = all_starter && v[u.engine.state.starter] > 0.0;
+        all_cutoff = all_cutoff && v[u.engine.state.cutoff] > 0.0;
+        break;
+      }
+      case JsbEngineKind::Rocket: {
+        // No steady state to settle to while trimming: a rocket's thrust is its propellant's.
+        const JsbsimRocket& r = p.rockets[static_cast<std::size_t>(e.index)];
+        const double vac = trimming ? v[r.vac_thrust] : rocket_vacuum_thrust(r, e, v, p.dt_s);
+        out.thrust_lbs = thruster_thrust(e, v, air, vac);
+        if (!trimming) {
+          v[r.total_impulse] += out.thrust_lbs * p.dt_s;
+          v[r.vac_impulse] += vac * p.dt_s;
+        }
+        all_starter = all_cutoff = false;
+        break;
+      }
       case JsbEngineKind::Electric: {
         const JsbsimElectricPropeller& u = p.electrics[static_cast<std::size_t>(e.index)];
         const JsbsimThrusterOutput o = jsbsim_electric_propeller_step(u, v, inflow_fps(e, air), p.dt_s, trimming);
@@ -385,7 +485,13 @@ void jsbsim_propulsion_frame(const JsbsimPropulsion& p, double* v, const JsbEngi
     }
     v[e.thrust_lbs] = out.thrust_lbs;
     v[e.torque_lbsft] = out.torque_lbsft;
-    if (!trimming) consume_fuel(p, e, v, out.fuel_flow_pps, p.dt_s);  // FGPropulsion: no burn while trimming
+    if (trimming) continue;  // FGPropulsion: no burn while trimming
+    if (e.kind == JsbEngineKind::Rocket) {
+      const JsbsimRocket& r = p.rockets[static_cast<std::size_t>(e.index)];
+      consume_fuel(p, e, v, [&](double& oxi) { return rocket_fuel_need(r, v, p.dt_s, oxi); }, p.dt_s);
+    } else {
+      consume_fuel(p, e, v, [&](double&) { return out.fuel_flow_pps; }, p.dt_s);
+    }
   }
   // propulsion/set-running is write-only: ready for the next write (the propeller engines have
   // seen this frame's value in their step).
@@ -393,12 +499,13 @@ void jsbsim_propulsion_frame(const JsbsimPropulsion& p, double* v, const JsbEngi
   // The getters of the global commands: every engine's flag.
   v[p.starter_cmd] = v[p.starter_applied] = all_starter ? 1.0 : 0.0;
   v[p.cutoff_cmd] = v[p.cutoff_applied] = all_cutoff ? 1.0 : 0.0;
-  double total = 0.0;
+  double total = 0.0, oxidizer = 0.0;
   for (const JsbsimTank& k : p.tanks) {
     v[k.pct_full] = 100.0 * v[k.contents] / k.capacity_lbs;
-    if (!k.oxidizer) total += v[k.contents];
+    (k.oxidizer ? oxidizer : total) += v[k.contents];
   }
   v[p.total_fuel_lbs] = total;
+  if (p.total_oxidizer_lbs >= 0) v[p.total_oxidizer_lbs] = oxidizer;
   for (std::size_t k = 0; k < n; ++k) v[p.after_slots[k]] = v[p.state_slots[k]];
 }
 

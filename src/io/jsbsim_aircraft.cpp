@@ -89,6 +89,7 @@ struct Reader {
       if (c.type() != pugi::node_element) continue;
       const std::string n = c.name();
       static const char* known[] = {"wingarea", "wingspan", "chord", "htailarea", "htailarm", "vtailarea", "vtailarm", "wing_incidence", "location"};
+      if (n == "documentation" || n == "description") continue;  // words only (Concorde, weather-balloon)
       if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; }))
         unsupported(f, c, "unknown metrics element; supported: wingarea, wingspan, chord, htailarea, htailarm, vtailarea, vtailarm, wing_incidence, location");
     }
@@ -143,6 +144,7 @@ struct Reader {
       if (c.type() != pugi::node_element) continue;
       const std::string n = c.name();
       static const char* known[] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz", "emptywt", "location", "pointmass"};
+      if (n == "documentation" || n == "description") continue;  // words only (Concorde, weather-balloon)
       if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; }))
         unsupported(f, c, "unknown mass_balance element; supported: ixx, iyy, izz, ixy, ixz, iyz, emptywt, location (CG), pointmass");
     }
@@ -514,6 +516,8 @@ struct Reader {
     // JSBSim's steady wind (FGWinds): the script's declared start, or calm.
     const char* wind[] = {"atmosphere/wind-north-fps", "atmosphere/wind-east-fps", "atmosphere/wind-down-fps"};
     for (int k = 0; k < 3; ++k) jm.wind_slots[static_cast<std::size_t>(k)] = tape.write(wind[k]);
+    jm.wind_psi = tape.write("atmosphere/psiw-rad");
+    jm.wind_mag = tape.write("atmosphere/wind-mag-fps");
     {
       JsbsimModel::CosineGust& g = jm.cosine_gust;
       const std::string cg = "atmosphere/cosine-gust/";

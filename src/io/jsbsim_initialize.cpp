@@ -1,4 +1,4 @@
-// JSBSim <initialize> files, version 1. JSBSim's FGInitialCondition is a small state machine: each
+// JSBSim <initialize> files, versions 1 and 2 (load_v2 below). JSBSim's FGInitialCondition is a small state machine: each
 // element, in the fixed order Load_v1 applies them, changes the ground velocity, the airspeed
 // vector or the attitude while keeping the others as that setter documents (a true airspeed keeps
 // the airspeed's direction and the wind; alpha keeps the airspeed vector and turns the aircraft
@@ -12,6 +12,7 @@
 
 #include "fdmkit/analysis/airspeed.hpp"
 #include "fdmkit/env/atmosphere.hpp"
+#include "fdmkit/env/geodesy.hpp"
 #include "jsbsim_xml.hpp"
 
 namespace fdmkit {
@@ -200,6 +201,150 @@ class IcSolver {
   Mat3 tw2b_ = Mat3::Identity();
 };
 
+// <running>: FGInitialCondition::Load's, for both versions.
+void read_running(const JsbFile& f, const pugi::xml_node& root, JsbsimInitialize& out) {
+  for (pugi::xml_node r : root.children("running")) {
+    const double n = jsb_number(f, r, JsbDim::None, nullptr);
+    if (n != std::floor(n) || n < -1.0) jsb_fail(f, r, "<running> is an engine number, or -1 for every engine");
+    out.running.push_back(static_cast<int>(n));
+  }
+}
+
+// A triplet child set (x/y/z, or roll/pitch/yaw) in the unit of the parent's attribute (FGXMLElement's
+// FindElementTripletConvertTo), SI.
+Vec3 triplet(const JsbFile& f, const pugi::xml_node& n, JsbDim dim, const char* default_unit) {
+  std::string unit = n.attribute("unit").value();
+  if (unit.empty()) unit = default_unit;
+  const double k = jsb_unit_factor(f, n, unit, dim);
+  Vec3 v = Vec3::Zero();
+  const char* xyz[] = {"x", "y", "z"};
+  const char* rpy[] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    pugi::xml_node c = n.child(xyz[i]);
+    if (!c) c = n.child(rpy[i]);
+    if (c) v[i] = jsb_number(f, c, JsbDim::None, nullptr) * k;
+  }
+  return v;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+void only_children(const JsbFile& f, const pugi::xml_node& n, std::initializer_list<const char*> names) {
+  for (pugi::xml_node c : n.children()) {
+    if (c.type() != pugi::node_element) continue;
+    if (std::any_of(names.begin(), names.end(), [&](const char* k) { return std::strcmp(c.name(), k) == 0; })) continue;
+    std::string list;
+    for (const char* k : names) list += (list.empty() ? "" : ", ") + std::string(k);
+    jsb_fail(f, c, "<" + std::string(c.name()) + "> is not an element of <" + n.name() + ">; expected " + list);
+  }
+}
+
+// A frame attribute among those JSBSim's Load_v2 accepts for the element.
+std::string frame_of(const JsbFile& f, const pugi::xml_node& n, std::initializer_list<const char*> frames, bool optional = false) {
+  const std::string fr = lower(n.attribute("frame").value());
+  if (optional && fr.empty()) return fr;
+  if (std::any_of(frames.begin(), frames.end(), [&](const char* k) { return fr == k; })) return fr;
+  std::string list;
+  for (const char* k : frames) list += (list.empty() ? "" : ", ") + std::string(k);
+  jsb_fail(f, n, "<" + std::string(n.name()) + "> frame \"" + fr + "\" is not supported; expected frame= " + list);
+}
+
+// FGInitialCondition::Load_v2: position (ECI or ECEF, Cartesian or longitude, latitude and an
+// altitude or radius), orientation (Euler angles relative to the local, ECEF or ECI axes),
+// velocity (ECI, ECEF, local NED or body axes) and attitude_rate (the same, relative to the Earth
+// as JSBSim keeps it), with JSBSim's conversions; a version-2 file has no wind.
+JsbsimInitialize load_v2(const JsbFile& f, const pugi::xml_node& root, const EarthModel& earth, double terrain_alt_m) {
+  if (const pugi::xml_node pr = root.child("planet_rotation_rate"))
+    jsb_fail(f, pr, "planet_rotation_rate is not supported: fdmkit's Earth turns at WGS-84's rate");
+  only_children(f, root, {"earth_position_angle", "planet_position_angle", "elevation", "position", "orientation", "velocity",
+                          "attitude_rate", "running", "documentation", "description"});
+  auto num = [&](const pugi::xml_node& p, const char* k, JsbDim d, const char* unit) { return jsb_child_number(f, p, k, d, unit, 0.0); };
+  JsbsimInitialize out;
+  InitialCondition& ic = out.initial;
+  double epa = num(root, "earth_position_angle", JsbDim::Angle, "RAD");
+  if (root.child("planet_position_angle")) epa = num(root, "planet_position_angle", JsbDim::Angle, "RAD");
+  Mat3 Ti2ec;  // ECI coordinates to ECEF ones at the Earth's position angle
+  Ti2ec << std::cos(epa), std::sin(epa), 0.0, -std::sin(epa), std::cos(epa), 0.0, 0.0, 0.0, 1.0;
+  out.terrain_alt_m = root.child("elevation") ? num(root, "elevation", JsbDim::Length, "FT") : terrain_alt_m;
+
+  const pugi::xml_node pos = root.child("position");
+  if (!pos) jsb_fail(f, root, "a version-2 initialisation file needs a <position frame=\"ECEF\"> or <position frame=\"ECI\">");
+  const std::string pframe = frame_of(f, pos, {"eci", "ecef"});
+  only_children(f, pos, {"x", "y", "z", "longitude", "latitude", "radius", "altitudeAGL", "altitudeMSL"});
+  const bool cartesian = pos.child("x") || pos.child("y") || pos.child("z");
+  Vec3 r_E = Vec3::Zero();
+  if (pframe == "eci" || cartesian) {
+    if (pframe == "eci" && !cartesian) jsb_fail(f, pos, "an ECI position is given by its x, y and z");
+    r_E = triplet(f, pos, JsbDim::Length, "FT");
+    if (pframe == "eci") r_E = Ti2ec * r_E;
+    if (!(r_E.norm() > 0.0)) jsb_fail(f, pos, "the position must not be the Earth's centre");
+    ic.position = ecef_to_geodetic(r_E, earth.ellipsoid);
+  } else {
+    double alt = 0.0;
+    if (pos.child("radius")) alt = num(pos, "radius", JsbDim::Length, "FT") - earth.ellipsoid.a;  // set at latitude 0
+    else if (pos.child("altitudeAGL")) alt = out.terrain_alt_m + num(pos, "altitudeAGL", JsbDim::Length, "FT");
+    else if (pos.child("altitudeMSL")) alt = num(pos, "altitudeMSL", JsbDim::Length, "FT");
+    else jsb_fail(f, pos, "no altitude or radius: expected <radius>, <altitudeAGL> or <altitudeMSL>");
+    ic.position.alt = alt;
+    ic.position.lon = num(pos, "longitude", JsbDim::Angle, "RAD");
+    const double lat = num(pos, "latitude", JsbDim::Angle, "RAD");
+    if (std::abs(lat) > 0.5 * M_PI) jsb_fail(f, pos.child("latitude"), "latitude outside -90..90 deg");
+    const std::string lat_type = pos.child("latitude").attribute("type").value();
+    ic.position.lat = (lat_type == "geod" || lat_type == "geodetic") ? lat : geodetic_from_geocentric(lat, alt, earth.ellipsoid);
+    r_E = geodetic_to_ecef(ic.position, earth.ellipsoid);
+  }
+  const Mat3 R_EN_ = R_EN(ic.position.lat, ic.position.lon);
+
+  Mat3 R_NB = Mat3::Identity();
+  if (const pugi::xml_node o = root.child("orientation")) {
+    const std::string fr = frame_of(f, o, {"local", "ecef", "eci"});
+    only_children(f, o, {"x", "y", "z", "roll", "pitch", "yaw"});
+    const Vec3 e = triplet(f, o, JsbDim::Angle, "RAD");
+    const Mat3 R = quat_from_euler(EulerAngles{e.x(), e.y(), e.z()}).toRotationMatrix();  // body to the frame's axes
+    if (fr == "local") R_NB = R;
+    else if (fr == "ecef") R_NB = R_EN_.transpose() * R;
+    else R_NB = R_EN_.transpose() * Ti2ec * R;
+  }
+  ic.attitude_N = euler_from_rotation(R_NB);
+
+  const Vec3 omega_I = Vec3(0.0, 0.0, earth.rotating ? earth.rotation_rate : 0.0);
+  if (const pugi::xml_node vel = root.child("velocity")) {
+    const std::string fr = frame_of(f, vel, {"eci", "ecef", "local", "body"});
+    only_children(f, vel, {"x", "y", "z"});
+    const Vec3 v = triplet(f, vel, JsbDim::Speed, "FT/SEC");
+    // ECI: less the Earth's rotation at the position, turned to ECEF and then to local axes.
+    // (JSBSim's Load_v2 turns the ECI difference with the ECEF-to-local matrix directly: the same
+    // when the Earth's position angle is 0, a rotated velocity otherwise.)
+    if (fr == "eci") ic.v_EB_N = R_EN_.transpose() * (Ti2ec * (v - omega_I.cross(Ti2ec.transpose() * r_E)));
+    else if (fr == "ecef") ic.v_EB_N = R_EN_.transpose() * v;
+    else if (fr == "local") ic.v_EB_N = v;
+    else ic.v_EB_N = R_NB * v;
+  }
+
+  ic.w_B = Vec3::Zero();
+  ic.rates_frame = RatesFrame::Earth;  // JSBSim's IC body rates are relative to the Earth
+  if (const pugi::xml_node ar = root.child("attitude_rate")) {
+    const std::string fr = frame_of(f, ar, {"eci", "ecef", "local", "body"}, true);
+    only_children(f, ar, {"x", "y", "z", "roll", "pitch", "yaw"});
+    const Vec3 w = triplet(f, ar, JsbDim::AngularRate, "RAD/SEC");
+    const Mat3 R_BN = R_NB.transpose();
+    if (fr == "eci") ic.w_B = R_BN * R_EN_.transpose() * Ti2ec * (w - omega_I);
+    else if (fr == "ecef") ic.w_B = R_BN * R_EN_.transpose() * w;
+    else if (fr == "local") {
+      // Plus the local frame's own turning over the Earth (JSBSim's vOmegaLocal).
+      const double R = r_E.norm(), lat_gc = std::atan2(r_E.z(), std::hypot(r_E.x(), r_E.y()));
+      const Vec3& vn = ic.v_EB_N;
+      ic.w_B = R_BN * (w + Vec3(vn.y() / R, -vn.x() / R, -vn.y() * std::tan(lat_gc) / R));
+    } else if (fr == "body") {
+      ic.w_B = w;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 JsbsimInitialize load_jsbsim_initialize(const std::string& path, const EarthModel& earth, double terrain_alt_m) {
@@ -208,8 +353,13 @@ JsbsimInitialize load_jsbsim_initialize(const std::string& path, const EarthMode
   const pugi::xml_node root = doc->doc.document_element();
   if (std::strcmp(root.name(), "initialize") != 0) jsb_fail(f, root, "expected <initialize>");
   const std::string version = root.attribute("version").value();
-  if (!version.empty() && std::atof(version.c_str()) >= 2.0)
-    jsb_fail(f, root, "initialisation files of version " + version + " are not supported yet (version 1 files are)");
+  if (!version.empty() && std::atof(version.c_str()) >= 3.0)
+    jsb_fail(f, root, "initialisation file version " + version + ": JSBSim reads versions 1 and 2 only");
+  if (!version.empty() && std::atof(version.c_str()) >= 2.0) {
+    JsbsimInitialize out = load_v2(f, root, earth, terrain_alt_m);
+    read_running(f, root, out);
+    return out;
+  }
   static const char* known[] = {"latitude", "longitude", "altitude", "altitudeAGL", "altitudeMSL", "elevation", "phi", "theta",
                                 "psi", "ubody", "vbody", "wbody", "vnorth", "veast", "vdown", "vc", "vt", "mach", "gamma",
                                 "roc", "vground", "alpha", "beta", "vwind", "winddir", "hwind", "xwind", "running", "trim"};
@@ -274,11 +424,7 @@ JsbsimInitialize load_jsbsim_initialize(const std::string& path, const EarthMode
   ic.w_B = Vec3::Zero();
   ic.rates_frame = RatesFrame::Earth;  // JSBSim's initial body rates relative to the Earth: zero
 
-  for (pugi::xml_node r : root.children("running")) {
-    const double n = jsb_number(f, r, JsbDim::None, nullptr);
-    if (n != std::floor(n) || n < -1.0) jsb_fail(f, r, "<running> is an engine number, or -1 for every engine");
-    out.running.push_back(static_cast<int>(n));
-  }
+  read_running(f, root, out);
   if (has("trim")) {
     std::string t = jsb_text(root.child("trim"));
     for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

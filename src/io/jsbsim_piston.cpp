@@ -36,6 +36,7 @@ constexpr UnitFactor kFactors[] = {
     {"KG", "KG", 1.0}, {"KG", "LBS", 0.45359237},
     {"SLUG*FT2", "SLUG*FT2", 1.0}, {"SLUG*FT2", "KG*M2", 1.0 / 1.35594},
     {"DEGK", "DEGK", 1.0},
+    {"LBS/HR/HP", "LBS/HR/HP", 1.0}, {"FT*LB", "FT*LB", 1.0}, {"LBS", "LBS", 1.0},
 };
 
 std::string units_for(const char* target) {
@@ -79,6 +80,7 @@ constexpr Child kPistonChildren[] = {
     {"ratedrpm2", nullptr}, {"ratedrpm3", nullptr}, {"ratedaltitude1", "FT"}, {"ratedaltitude2", "FT"},
     {"ratedaltitude3", "FT"}, {"oil-pressure-relief-valve-psi", "PSI"}, {"design-oil-temp-degK", "DEGK"},
     {"oil-pressure-rpm-max", nullptr}, {"oil-viscosity-index", nullptr},
+    {"injected", nullptr},  // FGTurbine's water injection flag: FGPiston does not read it (p51d's file has it)
 };
 
 constexpr Child kPropellerChildren[] = {
@@ -146,7 +148,9 @@ JsbsimCurve read_curve(const JsbFile& f, const pugi::xml_node& t) {
   }
   if (!data) jsb_fail(f, t, "missing <tableData>");
   std::vector<std::vector<double>> lines;
-  std::istringstream in(data.child_value());
+  std::string text = data.child_value();
+  std::replace(text.begin(), text.end(), ',', ' ');  // "0.1, 2.0" rows (Estes_E9's thrust table)
+  std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream ls(line);
@@ -409,6 +413,23 @@ void declare_propeller(JsbsimTape& tape, int index, const JsbFile& tf, const pug
 
 constexpr Child kElectricChildren[] = {{"power", "WATTS"}};
 
+// FGTurboProp::Load reads these with FindElementValueAsNumber (no unit conversion): a unit other
+// than the one JSBSim assumes is an error rather than a number misread.
+constexpr Child kTurbopropChildren[] = {
+    {"milthrust", "LBS"}, {"idlen1", nullptr}, {"maxn1", nullptr}, {"betarangeend", nullptr},
+    {"reversemaxpower", nullptr}, {"maxpower", "HP"}, {"idlefuelflow", nullptr}, {"psfc", "LBS/HR/HP"},
+    {"n1idle_max_delay", nullptr}, {"maxstartingtime", nullptr}, {"startern1", nullptr},
+    {"ielumaxtorque", "FT*LB"}, {"itt_delay", nullptr},
+};
+
+// FGTurboProp's CombustionEfficiency_N1 when the file has none.
+JsbsimCurve default_combustion_efficiency() {
+  JsbsimCurve c;
+  c.rows = {60.0, 82.0, 96.0, 100.0, 104.0, 110.0};
+  c.values = {12.0 / 52.0, 12.0 / 30.0, 12.0 / 16.0, 1.0, 1.5, 6.0};
+  return c;
+}
+
 }  // namespace
 
 JsbsimElectricPropeller read_jsbsim_electric(const pugi::xml_node& engine_root, const JsbFile& ef,
@@ -431,6 +452,98 @@ JsbsimElectricPropeller read_jsbsim_electric(const pugi::xml_node& engine_root, 
   u.engine.in.throttle = ensure(tape, "fcs/throttle-pos-norm" + k);
   u.engine.out.power_hp = tape.declare("propulsion/engine" + k + "/power-hp", 0.0);
   tape.declare("propulsion/engine" + k + "/set-running", 1.0);
+  declare_propeller(tape, index, tf, thruster_root, u.propeller);
+  return u;
+}
+
+JsbsimCurve read_jsbsim_curve(const JsbFile& f, const pugi::xml_node& t) { return read_curve(f, t); }
+
+JsbsimPropeller read_jsbsim_propeller(const pugi::xml_node& thruster_root, const JsbFile& tf, int index, JsbsimTape& tape,
+                                      const pugi::xml_node& aircraft_thruster, const JsbFile* aircraft_file) {
+  if (std::strcmp(thruster_root.name(), "propeller") != 0) jsb_fail(tf, thruster_root, "expected <propeller>");
+  JsbsimPropeller pr;
+  read_propeller(tf, thruster_root, aircraft_thruster, aircraft_file, pr);
+  declare_propeller(tape, index, tf, thruster_root, pr);
+  return pr;
+}
+
+JsbsimTurbopropPropeller read_jsbsim_turboprop(const pugi::xml_node& r, const JsbFile& ef,
+                                               const pugi::xml_node& thruster_root, const JsbFile& tf, int index,
+                                               JsbsimTape& tape, int power_vc_slot, const pugi::xml_node& aircraft_thruster,
+                                               const JsbFile* aircraft_file) {
+  if (std::strcmp(r.name(), "turboprop_engine") != 0)
+    jsb_fail(ef, r, "expected <turboprop_engine> as the engine file's root element");
+  JsbsimTurbopropPropeller u;
+  u.index = index;
+  JsbsimTurboprop& e = u.engine;
+  std::set<std::string> seen;
+  for (const pugi::xml_node& c : r.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string n = c.name();
+    if (n == "description" || n == "documentation" || n == "function") continue;  // functions: the propulsion reader's
+    if (n == "table") {
+      const std::string name = c.attribute("name").value();
+      JsbsimCurve* t = name == "EnginePowerRPM_N1" ? &e.power_rpm_n1 : name == "ITT_N1" ? &e.itt_n1
+                     : name == "CombustionEfficiency_N1" ? &e.combustion_efficiency_n1 : nullptr;
+      if (name == "EnginePowerVC") continue;  // a property table, compiled by the propulsion reader
+      if (!t) jsb_fail(ef, c, "unknown turboprop table \"" + name + "\"; supported: EnginePowerVC, EnginePowerRPM_N1, "
+                              "ITT_N1, CombustionEfficiency_N1");
+      *t = read_curve(ef, c);
+      if (t == &e.power_rpm_n1 && !t->two_d())
+        jsb_fail(ef, c, "EnginePowerRPM_N1 is looked up by engine RPM (rows) and N1 (columns): expected a 2-D table");
+      if (t == &e.combustion_efficiency_n1 && t->two_d()) jsb_fail(ef, c, "CombustionEfficiency_N1 is a 1-D table of N1");
+      continue;
+    }
+    if (!find_child(kTurbopropChildren, c.name()))
+      jsb_fail(ef, c, "unknown element of <turboprop_engine>; supported: " + child_list(kTurbopropChildren) +
+                          ", function (EnginePowerVC ...), table (EnginePowerVC, EnginePowerRPM_N1, ITT_N1, CombustionEfficiency_N1)");
+    if (!seen.insert(n).second) jsb_fail(ef, c, "<" + n + "> is given twice");
+  }
+  const auto p = [&](const char* name, double fallback) { return param(ef, r, kTurbopropChildren, name, fallback); };
+  if (!r.child("maxpower")) jsb_fail(ef, r, "a turboprop needs <maxpower> (hp)");
+  if (!r.child("psfc")) jsb_fail(ef, r, "a turboprop needs <psfc> (lbs/hr/hp)");
+  if (e.power_rpm_n1.empty()) jsb_fail(ef, r, "a turboprop needs <table name=\"EnginePowerRPM_N1\">");
+  if (e.itt_n1.empty()) jsb_fail(ef, r, "a turboprop needs <table name=\"ITT_N1\">");
+  if (e.combustion_efficiency_n1.empty()) e.combustion_efficiency_n1 = default_combustion_efficiency();
+  e.idle_n1 = p("idlen1", e.idle_n1);
+  e.max_n1 = p("maxn1", e.max_n1);
+  e.beta_range_end = std::clamp(p("betarangeend", 0.0) / 100.0, 0.0, 0.99999);
+  e.reverse_max_power = p("reversemaxpower", 0.0) / 100.0;
+  e.max_power_hp = p("maxpower", 0.0);
+  e.psfc = p("psfc", 0.0);
+  e.idle_max_delay_s = p("n1idle_max_delay", e.idle_max_delay_s);
+  if (!(e.idle_max_delay_s > 0.0)) jsb_fail(ef, r.child("n1idle_max_delay"), "the N1 time constant must be positive");
+  e.max_starting_time_s = p("maxstartingtime", e.max_starting_time_s);
+  e.starter_n1 = p("startern1", e.starter_n1);
+  e.ielu_max_torque = p("ielumaxtorque", e.ielu_max_torque);
+  e.itt_delay_s = p("itt_delay", e.itt_delay_s);
+  if (!(e.itt_delay_s > 0.0)) jsb_fail(ef, r.child("itt_delay"), "the ITT time constant must be positive");
+  read_propeller(tf, thruster_root, aircraft_thruster, aircraft_file, u.propeller);
+
+  const std::string k = "[" + std::to_string(index) + "]";
+  const std::string base = "propulsion/engine" + k + "/";
+  e.in.throttle = ensure(tape, "fcs/throttle-pos-norm" + k);
+  e.in.throttle_cmd = ensure(tape, "fcs/throttle-cmd-norm" + k);
+  e.in.power_vc = power_vc_slot;
+  e.in.set_running_all = ensure(tape, "propulsion/set-running", -2.0);
+  auto& s = e.state;
+  s.n1 = tape.declare(base + "n1", 0.0);
+  s.power_hp = tape.declare(base + "power-hp", 0.0);
+  s.itt_c = tape.declare(base + "itt-c", 0.0);
+  s.engtemp_c = tape.declare(base + "engtemp-c", 0.0);
+  s.ielu_intervent = tape.declare(base + "ielu_intervent", 0.0);
+  s.combustion_efficiency = tape.declare(base + "combustion_efficiency", 1.0);
+  // JSBSim's RunIC runs the engines once with no time step: the trim phase, left on the first frame.
+  s.phase = tape.declare(base + "fdmkit/phase", static_cast<double>(JsbTurbopropPhase::Trim));
+  s.starter = tape.declare(base + "fdmkit/starter", 0.0);
+  s.cutoff = tape.declare(base + "fdmkit/cutoff", 1.0);
+  s.fuel_flow_pph = tape.declare(base + "fdmkit/fuel-flow-pph", 0.0);
+  s.oil_temp_degK = tape.declare(base + "fdmkit/oil-temperature-degK", 288.15);
+  s.oil_pressure_psi = tape.declare(base + "fdmkit/oil-pressure-psi", 0.0);
+  s.start_time_s = tape.declare(base + "fdmkit/start-time-sec", -1.0);
+  s.old_throttle = tape.declare(base + "fdmkit/old-throttle", 0.0);
+  s.last_set_running_all = tape.declare(base + "fdmkit/last-set-running", -2.0);
+  s.running = tape.declare(base + "set-running", 0.0);
   declare_propeller(tape, index, tf, thruster_root, u.propeller);
   return u;
 }

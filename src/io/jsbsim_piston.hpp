@@ -28,6 +28,24 @@ JsbsimPistonPropeller read_jsbsim_piston(const pugi::xml_node& engine_root, cons
                                          const pugi::xml_node& aircraft_thruster = pugi::xml_node(),
                                          const JsbFile* aircraft_file = nullptr);
 
+// <turboprop_engine> (FGTurboProp) driving a <propeller>. power_vc_slot: the slot the engine's
+// EnginePowerVC function writes (JsbPropulsionReader compiles the engine's functions).
+JsbsimTurbopropPropeller read_jsbsim_turboprop(const pugi::xml_node& engine_root, const JsbFile& engine_file,
+                                               const pugi::xml_node& thruster_root, const JsbFile& thruster_file,
+                                               int index, JsbsimTape& tape, int power_vc_slot,
+                                               const pugi::xml_node& aircraft_thruster = pugi::xml_node(),
+                                               const JsbFile* aircraft_file = nullptr);
+
+// A <propeller> driven by a turbine (FGTurbine hands it its thrust as the power): the propeller's
+// parameters and properties for engine number `index`.
+JsbsimPropeller read_jsbsim_propeller(const pugi::xml_node& thruster_root, const JsbFile& thruster_file, int index,
+                                      JsbsimTape& tape, const pugi::xml_node& aircraft_thruster = pugi::xml_node(),
+                                      const JsbFile* aircraft_file = nullptr);
+
+// An internal table (FGTable without lookup properties): 1-D "key value" rows or 2-D with a line of
+// column keys; commas separate numbers as spaces do.
+JsbsimCurve read_jsbsim_curve(const JsbFile& f, const pugi::xml_node& table);
+
 // Loads both files (for tests and tools): the root elements must be <piston_engine> and <propeller>.
 JsbsimPistonPropeller load_jsbsim_piston(const std::string& engine_path, const std::string& thruster_path,
                                          int index, JsbsimTape& tape);

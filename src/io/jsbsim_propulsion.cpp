@@ -106,6 +106,10 @@ void JsbPropulsionReader::read(const JsbFile& f, const pugi::xml_node& p, double
   for (const JsbsimTank& t : out_.tanks)
     if (!t.oxidizer) total += tape_.default_of(t.contents);
   out_.total_fuel_lbs = tape_.declare("propulsion/total-fuel-lbs", total);
+  double oxidizer = 0.0;
+  for (const JsbsimTank& t : out_.tanks)
+    if (t.oxidizer) oxidizer += tape_.default_of(t.contents);
+  out_.total_oxidizer_lbs = tape_.declare("propulsion/total-oxidizer-lbs", oxidizer);
   for (const char* q : {"forces/fby-prop-lbs", "forces/fbz-prop-lbs", "moments/l-prop-lbsft", "moments/m-prop-lbsft",
                         "moments/n-prop-lbsft"})
     tape_.declare(q, 0.0);
@@ -187,6 +191,20 @@ void JsbPropulsionReader::engine(const JsbFile& f, const pugi::xml_node& e, int 
     eng.kind = JsbEngineKind::Turbine;
     eng.index = static_cast<int>(out_.turbines.size());
     out_.turbines.push_back(turbine(d.file, root, i));
+    // A turbine on a propeller (C130's t56): JSBSim passes the turbine's thrust to the propeller.
+    const std::string th_file = th.attribute("file").value();
+    if (!th_file.empty()) {
+      docs_.push_back(load_jsbsim_xml(engine_path(f, th, th_file, "thruster")));
+      const JsbDocument& pd = *docs_.back();
+      const pugi::xml_node prop = pd.doc.document_element();
+      if (std::string(prop.name()) == "propeller") {
+        notice_(f, th, "a turbine_engine drives this propeller: as in JSBSim, its thrust (lbs) is the propeller's "
+                       "power (ft lbs/s)");
+        eng.turbine_propeller = static_cast<int>(out_.turbine_propellers.size());
+        out_.turbine_propellers.push_back(read_jsbsim_propeller(prop, pd.file, i, tape_, th, &f));
+        register_state(out_.turbine_propellers.back());
+      }
+    }
   } else if (kind == "piston_engine" || kind == "electric_engine") {
     // A propeller engine: the propeller file is read with the engine (h7's src/io/jsbsim_piston).
     const std::string th_file = th.attribute("file").value();
@@ -207,12 +225,43 @@ void JsbPropulsionReader::engine(const JsbFile& f, const pugi::xml_node& e, int 
       out_.electrics.push_back(read_jsbsim_electric(root, d.file, prop, pd.file, i, tape_, th, &f));
       register_state(out_.electrics.back().propeller);
     }
+  } else if (kind == "turboprop_engine") {
+    const std::string th_file = th.attribute("file").value();
+    if (th_file.empty()) jsb_fail(f, th, "a thruster needs a file attribute");
+    docs_.push_back(load_jsbsim_xml(engine_path(f, th, th_file, "thruster")));
+    const JsbDocument& pd = *docs_.back();
+    const pugi::xml_node prop = pd.doc.document_element();
+    if (std::string(prop.name()) != "propeller")
+      jsb_fail(pd.file, prop, "a <turboprop_engine> drives a <propeller> thruster here (rotors are not supported yet), found <" +
+                                  std::string(prop.name()) + ">");
+    // EnginePowerVC: a function, or (deprecated in JSBSim, still common) a bare <table>.
+    int power_vc = engine_functions(d.file, root, i, {"EnginePowerVC"})[0];
+    if (power_vc < 0)
+      for (pugi::xml_node t : root.children("table"))
+        if (std::string(t.attribute("name").value()) == "EnginePowerVC") {
+          power_vc = tape_.write(indexed("propulsion/engine", i, "EnginePowerVC"));
+          functions_.push_back({&d.file, t, power_vc, true});
+        }
+    if (power_vc < 0)
+      jsb_fail(d.file, root, "a turboprop needs <function name=\"EnginePowerVC\"> (the power factor of pressure and speed)");
+    eng.kind = JsbEngineKind::Turboprop;
+    eng.index = static_cast<int>(out_.turboprops.size());
+    out_.turboprops.push_back(read_jsbsim_turboprop(root, d.file, prop, pd.file, i, tape_, power_vc, th, &f));
+    register_state(out_.turboprops.back().propeller);
+    const auto& st = out_.turboprops.back().engine.state;
+    register_slots({st.n1, st.power_hp, st.itt_c, st.engtemp_c, st.ielu_intervent, st.combustion_efficiency, st.phase,
+                    st.starter, st.cutoff, st.fuel_flow_pph, st.oil_temp_degK, st.oil_pressure_psi, st.start_time_s,
+                    st.old_throttle, st.last_set_running_all});
+  } else if (kind == "rocket_engine") {
+    eng.kind = JsbEngineKind::Rocket;
+    eng.index = static_cast<int>(out_.rockets.size());
+    out_.rockets.push_back(rocket(d.file, root, i));
   } else {
-    const bool known_kind = kind == "turboprop_engine" || kind == "rocket_engine" || kind == "brushless_dc_motor";
+    const bool known_kind = kind == "brushless_dc_motor";
     unsupported_(d.file, root, (known_kind ? "the JSBSim engine type <" + kind + "> is not supported yet"
                                            : "unknown engine type <" + kind + ">") +
                                    " (engine " + std::to_string(i) + " of " + f.path + ":" + std::to_string(f.line_of(e)) +
-                                   "); supported: turbine_engine, piston_engine, electric_engine");
+                                   "); supported: turbine_engine, turboprop_engine, piston_engine, electric_engine, rocket_engine");
     return;  // with --allow-unsupported: no engine (its commands stay declared)
   }
   for (pugi::xml_node fd : e.children("feed")) {
@@ -249,11 +298,12 @@ void JsbPropulsionReader::thruster(const JsbFile& f, const pugi::xml_node& th, J
     e.thruster = JsbThrusterKind::Nozzle;
     if (!root.child("area")) jsb_fail(d.file, root, "a nozzle needs its exit <area>");
     e.nozzle_area_ft2 = jsb_child_number(d.file, root, "area", JsbDim::Area, "FT2", 0.0) / (0.3048 * 0.3048);
-  } else if (kind == "propeller" && e.kind != JsbEngineKind::Turbine) {
+  } else if (kind == "propeller" && (e.kind != JsbEngineKind::Turbine || e.turbine_propeller >= 0) &&
+             e.kind != JsbEngineKind::Rocket) {
     e.thruster = JsbThrusterKind::Propeller;  // read with its engine (read_jsbsim_piston)
   } else if (kind == "propeller" || kind == "rotor") {
     jsb_fail(d.file, root, "the thruster <" + kind + "> is not supported yet for this engine; supported: direct, nozzle, "
-                           "and propeller on a piston or electric engine");
+                           "and propeller on a piston, electric, turboprop or turbine engine");
   } else {
     jsb_fail(d.file, root, "unknown thruster type <" + kind + ">; supported: direct, nozzle, propeller");
   }
@@ -394,9 +444,103 @@ JsbsimTurbine JsbPropulsionReader::turbine(const JsbFile& f, const pugi::xml_nod
   return t;
 }
 
+std::vector<int> JsbPropulsionReader::engine_functions(const JsbFile& f, const pugi::xml_node& r, int i,
+                                                       std::initializer_list<const char*> own) {
+  std::vector<int> slots(own.size(), -1);
+  for (pugi::xml_node fn : r.children("function")) {
+    const std::string name = fn.attribute("name").value();
+    if (name.empty()) jsb_fail(f, fn, "an engine function needs a name");
+    const auto it = std::find_if(own.begin(), own.end(), [&](const char* k) { return name == k; });
+    const int slot = tape_.write(it != own.end() ? indexed("propulsion/engine", i, name) : with_index(name, i));
+    functions_.push_back({&f, fn, slot});
+    if (it != own.end()) slots[static_cast<std::size_t>(it - own.begin())] = slot;
+  }
+  return slots;
+}
+
+// FGRocket's constructor: <isp> (a number or a function) is required; a flow in LBS/SEC or KG/SEC.
+JsbsimRocket JsbPropulsionReader::rocket(const JsbFile& f, const pugi::xml_node& r, int i) {
+  for (pugi::xml_node c : r.children()) {
+    if (c.type() != pugi::node_element) continue;
+    if (!known(c, {"isp", "builduptime", "maxthrottle", "minthrottle", "slfuelflowmax", "sloxiflowmax", "propflowmax",
+                   "mixtureratio", "thrust_table", "variation", "function", "documentation", "description"}))
+      unsupported_(f, c, "unknown rocket_engine element; supported: isp, builduptime, maxthrottle, minthrottle, "
+                         "slfuelflowmax, sloxiflowmax, propflowmax, mixtureratio, thrust_table, variation, function");
+  }
+  JsbsimRocket k;
+  const auto flow = [&](const char* name) {
+    const pugi::xml_node n = r.child(name);
+    const std::string unit = n.attribute("unit").value(), text = jsb_text(n);
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(x)) jsb_fail(f, n, "expected a finite number, got '" + text + "'");
+    if (unit.empty() || unit == "LBS/SEC") return x;
+    if (unit == "KG/SEC") return x * 2.20462;  // FGJSBBase's KG/SEC -> LBS/SEC
+    jsb_fail(f, n, "unit \"" + unit + "\" of a propellant flow: expected LBS/SEC or KG/SEC");
+  };
+  engine_functions(f, r, i, {});
+  const pugi::xml_node isp = r.child("isp");
+  if (!isp) jsb_fail(f, r, "a rocket engine needs its specific impulse <isp> (seconds)");
+  double isp_s = 0.0;
+  if (pugi::xml_node fn = isp.child("function")) {
+    k.isp_function = tape_.write(indexed("propulsion/engine", i, "fdmkit/isp-function"));
+    functions_.push_back({&f, fn, k.isp_function});
+  } else {
+    isp_s = jsb_number(f, isp, JsbDim::None, nullptr);
+    if (!(isp_s > 0.0)) jsb_fail(f, isp, "the specific impulse must be positive (seconds), got " + jsb_text(isp));
+  }
+  k.buildup_s = plain(f, r, "builduptime", 0.0);
+  k.max_throttle = plain(f, r, "maxthrottle", 1.0);
+  k.min_throttle = plain(f, r, "minthrottle", 0.0);
+  double mxr = 0.0;
+  if (r.child("slfuelflowmax")) {
+    const double fuel = flow("slfuelflowmax"), oxi = r.child("sloxiflowmax") ? flow("sloxiflowmax") : 0.0;
+    if (!(fuel > 0.0)) jsb_fail(f, r.child("slfuelflowmax"), "the fuel flow must be positive (FGRocket divides by it)");
+    k.prop_flow_max_pps = fuel + oxi;
+    mxr = oxi / fuel;
+  } else if (r.child("propflowmax")) {
+    k.prop_flow_max_pps = flow("propflowmax");
+    mxr = plain(f, r, "mixtureratio", 0.0);
+  }
+  double thrust_var = 0.0, isp_var = 0.0;
+  if (pugi::xml_node t = r.child("thrust_table")) {
+    k.thrust_table = read_jsbsim_curve(f, t);
+    if (k.thrust_table.two_d()) jsb_fail(f, t, "a rocket's thrust_table is 1-D: propellant burnt (lbs) and vacuum thrust (lbs)");
+    if (pugi::xml_node var = r.child("variation")) {
+      thrust_var = plain(f, var, "thrust", 0.0);
+      isp_var = plain(f, var, "total_isp", 0.0);
+    }
+  } else if (r.child("variation")) {
+    notice_(f, r.child("variation"), "a variation applies to a solid rocket (with a thrust_table) only, as in FGRocket");
+  }
+  auto p = [&](const char* leaf) { return indexed("propulsion/engine", i, leaf); };
+  k.isp = tape_.declare(p("isp"), isp_s);
+  k.mixture_ratio = tape_.declare(p("mixture-ratio"), mxr);
+  k.thrust_variation = tape_.declare(p("thrust-variation_pct"), thrust_var);
+  k.isp_variation = tape_.declare(p("total-isp-variation_pct"), isp_var);
+  k.vac_thrust = state(p("vacuum-thrust_lbs"), 0.0);
+  k.total_impulse = state(p("total-impulse"), 0.0);
+  k.vac_impulse = state(p("total-vac-impulse"), 0.0);
+  k.oxi_flow_pps = state(p("oxi-flow-rate-pps"), 0.0);
+  k.burn_time = state(p("fdmkit/burn-time-sec"), 0.0);
+  k.propellant_burnt = state(p("fdmkit/propellant-burnt-lbs"), 0.0);
+  k.fuel_expended = state(p("fdmkit/fuel-expended-lbs"), 0.0);
+  k.oxidizer_expended = state(p("fdmkit/oxidizer-expended-lbs"), 0.0);
+  k.pct_power = state(p("fdmkit/pct-power"), 0.0);
+  k.flameout = state(p("fdmkit/flameout"), 0.0);
+  return k;
+}
+
 void JsbPropulsionReader::compile() {
   out_.fn_begin = tape_.here();
-  for (const Pending& pf : functions_) tape_.function(*pf.f, pf.fn, pf.dst);
+  for (const Pending& pf : functions_) {
+    if (!pf.table) {
+      tape_.function(*pf.f, pf.fn, pf.dst);
+      continue;
+    }
+    const int r = tape_.table(*pf.f, pf.fn);
+    if (r != pf.dst) tape_.emit(JsbsimTape::Op::Copy, pf.dst, r);
+  }
   out_.fn_end = tape_.here();
   for (int s : out_.state_slots) {
     out_.before_slots.push_back(tape_.declare("fdmkit-frame/before/" + std::to_string(s), tape_.default_of(s)));

@@ -35,6 +35,12 @@ class JsbPropulsionReader {
   void tank(const JsbFile& f, const pugi::xml_node& t, int index);
   void engine(const JsbFile& f, const pugi::xml_node& e, int index);
   JsbsimTurbine turbine(const JsbFile& f, const pugi::xml_node& root, int index);
+  JsbsimRocket rocket(const JsbFile& f, const pugi::xml_node& root, int index);
+  // The engine file's <function>s (FGModelFunctions' pre-functions): each named property written
+  // on the tape; `own` names get the propulsion/engine[i]/ prefix (FGTurbine's, FGTurboProp's).
+  // Returns the slot of each own name found, -1 for one absent.
+  std::vector<int> engine_functions(const JsbFile& f, const pugi::xml_node& root, int index,
+                                    std::initializer_list<const char*> own);
   void thruster(const JsbFile& f, const pugi::xml_node& th, JsbsimEngine& e, int index);
   int state(const std::string& name, double value);  // a slot the frame advances
   void register_slots(std::initializer_list<int> slots);
@@ -46,7 +52,7 @@ class JsbPropulsionReader {
   Report unsupported_, notice_;
   JsbsimPropulsion out_;
   std::vector<std::unique_ptr<JsbDocument>> docs_;  // engine and thruster files: nodes point into them
-  struct Pending { const JsbFile* f; pugi::xml_node fn; int dst; };
+  struct Pending { const JsbFile* f; pugi::xml_node fn; int dst; bool table = false; };  // table: a bare <table>
   std::vector<Pending> functions_;
 };
 

@@ -158,7 +158,8 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
       lo.declare.emplace_back(jsb_text(c), number(c, "value", 0.0));
       continue;
     }
-    if (n != "event") jsb_fail(f, c, "unknown run element; supported: property, event");
+    if (n == "description" || n == "documentation") continue;  // ball_orbit.xml's: words for the reader
+    if (n != "event") jsb_fail(f, c, "unknown run element; supported: property, event, description");
     RawEvent re;
     re.ev.name = c.attribute("name").value();
     re.ev.line = f.line_of(c);
@@ -240,6 +241,8 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
     }
     if (name == "simulation/do_simple_trim") return JsbTarget::Trim;
     if (name == "atmosphere/delta-T") return JsbTarget::ZeroOnly;
+    if (name == "atmosphere/psiw-rad") return JsbTarget::WindPsi;
+    if (name == "atmosphere/wind-mag-fps") return JsbTarget::WindMagnitude;
     return JsbTarget::Property;
   };
   // A run's <property value="..."> of an integrator is FGPropagate's scheme from the start.
@@ -312,7 +315,8 @@ JsbsimScript load_jsbsim_script(const std::string& path, const JsbsimScriptOptio
         if (rs.set.function < 0 && rs.set.type == JsbSetType::Value && !jsbsim_scheme(rs.set.value, rs.set.slot == 2))
           jsb_fail(f, rs.node, rs.name + " = " + fmt::format("{:g}", rs.set.value) + ": " + std::string(jsbsim_scheme_expected(rs.set.slot)));
       }
-      if (rs.set.target == JsbTarget::Property) {
+      if (rs.set.target == JsbTarget::Property || rs.set.target == JsbTarget::WindPsi ||
+          rs.set.target == JsbTarget::WindMagnitude) {
         rs.set.slot = jm.slot_of(rs.name);
         if (rs.set.slot < 0) {
           std::vector<std::string> known = jsbsim_builtin_names();

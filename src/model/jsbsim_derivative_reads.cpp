@@ -17,6 +17,8 @@ void jsbsim_compile_derivative_reads(JsbsimModel& jm) {
   auto add_propeller = [&](const JsbsimPropeller& pr) { add(pr.out.induced_velocity_fps), add(pr.out.propeller_rpm); };
   for (const auto& pe : jm.propulsion.pistons) add_propeller(pe.propeller);
   for (const auto& ee : jm.propulsion.electrics) add_propeller(ee.propeller);
+  for (const auto& te : jm.propulsion.turboprops) add_propeller(te.propeller);
+  for (const auto& tp : jm.propulsion.turbine_propellers) add_propeller(tp);
   for (const JsbsimModel::Strut& st : jm.struts) {  // <strut_force> functions run on the same array
     for (int slot : jm.program->slots_read(st.begin, st.end)) add(slot);
     add(st.slot);

@@ -10,6 +10,7 @@
 
 #include "fdmkit/analysis/jsbsim_trim.hpp"
 #include "fdmkit/base/error.hpp"
+#include "fdmkit/model/jsbsim_wind.hpp"
 
 #include "fdmkit/sim/csv_recorder.hpp"
 #include "fdmkit/run/jsbsim_script_run.hpp"
@@ -110,6 +111,12 @@ class ScriptRunner {
           case JsbTarget::Terminate: terminate_ = terminate_ || value != 0.0; break;
           case JsbTarget::Ignored: break;
           case JsbTarget::Integrator: set_integrator_(set, value); break;
+          case JsbTarget::WindPsi:
+          case JsbTarget::WindMagnitude:
+            if (v[set.slot] != value) changed = true;
+            if (set.target == JsbTarget::WindPsi) jsbsim_set_wind_psi(jm_, v, value);
+            else jsbsim_set_wind_speed(jm_, v, value);
+            break;
           case JsbTarget::ZeroOnly:
             if (value != 0.0)
               throw RunError(set.where + ": " + set.name + " = " + std::to_string(value) +

@@ -144,5 +144,46 @@ TEST(JsbsimScriptSet, AMisspeltOutputPropertyIsRefusedWithoutACsvToo) {
   }
 }
 
+// atmosphere/psiw-rad and wind-mag-fps set by events act through FGWinds' setters: a direction set
+// on a calm wind is lost (psiw back to 0), a speed on a calm wind blows towards north, a direction
+// then turns the wind it has, a speed then scales it along psiw: the NED wind is (m cos psi,
+// m sin psi, 0) with psi the direction it blows towards.
+TEST(JsbsimScriptSet, WindByMagnitudeAndDirectionFollowsFgWindsSetters) {
+  const std::string run =
+      "  <event name=\"direction on calm\"> <condition> simulation/sim-time-sec ge 0.2 </condition>\n"
+      "   <set name=\"atmosphere/psiw-rad\" value=\"1.0\"/> </event>\n"
+      "  <event name=\"speed on calm\"> <condition> simulation/sim-time-sec ge 0.5 </condition>\n"
+      "   <set name=\"atmosphere/wind-mag-fps\" value=\"20\"/> </event>\n"
+      "  <event name=\"turn\"> <condition> simulation/sim-time-sec ge 1.0 </condition>\n"
+      "   <set name=\"atmosphere/psiw-rad\" value=\"2.5\"/> </event>\n"
+      "  <event name=\"scale\"> <condition> simulation/sim-time-sec ge 1.5 </condition>\n"
+      "   <set name=\"atmosphere/wind-mag-fps\" value=\"10\"/> </event>\n";
+  JsbsimScriptOptions o;
+  o.out_csv = (fs::temp_directory_path() / ("fdmkit_jsbsim_set_wind_" + std::to_string(::getpid()) + ".csv")).string();
+  const JsbsimScript s = load_jsbsim_script(write_root("wind", run), o);
+  JsbsimRunOptions ro;
+  ro.quiet = true;
+  ro.jsbsim_properties = {"atmosphere/wind-north-fps", "atmosphere/wind-east-fps", "atmosphere/wind-down-fps",
+                          "atmosphere/psiw-rad", "atmosphere/wind-mag-fps"};
+  run_jsbsim_script(s, ro);
+  const testing::CsvTable t = testing::read_csv(o.out_csv);
+  const auto time = t.values("time_s"), n = t.values("atmosphere/wind-north-fps"), e = t.values("atmosphere/wind-east-fps");
+  const auto d = t.values("atmosphere/wind-down-fps"), psi = t.values("atmosphere/psiw-rad"), mag = t.values("atmosphere/wind-mag-fps");
+  ASSERT_GT(time.size(), 15u);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const double ti = time[i] + 1e-9;
+    double wn = 0.0, we = 0.0, m = 0.0, p = 0.0;
+    if (ti >= 1.5) m = 10.0, p = 2.5;
+    else if (ti >= 1.0) m = 20.0, p = 2.5;
+    else if (ti >= 0.5) m = 20.0, p = 0.0;
+    wn = m * std::cos(p), we = m * std::sin(p);
+    EXPECT_NEAR(n[i], wn, 1e-9) << "t = " << time[i];
+    EXPECT_NEAR(e[i], we, 1e-9) << "t = " << time[i];
+    EXPECT_EQ(d[i], 0.0);
+    EXPECT_NEAR(mag[i], m, 1e-9) << "t = " << time[i];
+    EXPECT_NEAR(psi[i], p, 1e-9) << "t = " << time[i];  // the calm wind's direction set at 0.2 s is lost
+  }
+}
+
 }  // namespace
 }  // namespace fdmkit

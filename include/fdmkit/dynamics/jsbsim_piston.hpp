@@ -27,4 +27,15 @@ JsbsimThrusterOutput jsbsim_piston_propeller_step(const JsbsimPistonPropeller& u
 JsbsimThrusterOutput jsbsim_electric_propeller_step(const JsbsimElectricPropeller& unit, double* props,
                                                     double inflow_fps, double dt_s, bool trimming);
 
+// FGPropeller::Calculate alone, with the power (hp) its engine gives (a turbine's thrust over 550).
+JsbsimThrusterOutput jsbsim_propeller_frame(const JsbsimPropeller& propeller, double* props, double hp,
+                                            double inflow_fps, double dt_s);
+
+// The same for a turboprop (FGTurboProp::Calculate, then FGPropeller with its power). qbar_psf and
+// tat_c: the dynamic pressure and total air temperature (the engine's FGEngine inputs); starved:
+// FGEngine's flag, from the last frame's fuel draw.
+JsbsimThrusterOutput jsbsim_turboprop_propeller_step(const JsbsimTurbopropPropeller& unit, double* props,
+                                                     double inflow_fps, double qbar_psf, double tat_c, bool starved,
+                                                     double dt_s, bool trimming);
+
 }  // namespace fdmkit

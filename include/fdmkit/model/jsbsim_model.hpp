@@ -102,6 +102,10 @@ struct JsbsimModel {
   // atmosphere/wind-north-fps, -east-, -down-: JSBSim's steady wind (FGWinds), a property a script
   // may set; the derivative adds it to the environment's wind. -1 if absent.
   std::array<int, 3> wind_slots{-1, -1, -1};
+  // atmosphere/psiw-rad and wind-mag-fps: the steady wind's direction (towards, from north) and
+  // speed, with FGWinds' setters (model/jsbsim_wind.hpp) when a script sets them; between steps
+  // the frame writes their getters' values. -1 if absent.
+  int wind_psi = -1, wind_mag = -1;
   // FGWinds' one-minus-cosine gust: atmosphere/cosine-gust/ startup-, steady-, end-duration-sec,
   // magnitude-ft_sec, frame (1 body, 2 wind, 3 local), X-, Y-, Z-velocity-ft_sec (its direction)
   // and start (set to 1 by a script); fdmkit's own: its start time (-1: not running), its unit

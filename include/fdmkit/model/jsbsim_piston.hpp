@@ -152,6 +152,43 @@ struct JsbsimElectric {
   struct Writes { int power_hp = -1; } out;
 };
 
+// <turboprop_engine> (FGTurboProp) driving a <propeller>: N1 seeks its throttle target with an
+// exponential lag (Idle_Max_Delay up, 2.4 times it down), the shaft power is the EnginePowerRPM_N1
+// table of (RPM, N1) times the EnginePowerVC function (capped at maxpower), the fuel flow psfc /
+// CombustionEfficiency_N1(N1) times the power. JSBSim's units (hp, lbs/hr/hp, percent, seconds).
+struct JsbsimTurboprop {
+  double idle_n1 = 30.0, max_n1 = 100.0;
+  double max_power_hp = 0.0, psfc = 0.0;       // required: JSBSim leaves them uninitialised
+  double idle_max_delay_s = 1.0, max_starting_time_s = 999999.0, starter_n1 = 0.0;
+  double ielu_max_torque = -1.0;               // > 0: the IELU limits the propeller's torque
+  double itt_delay_s = 0.05;
+  double beta_range_end = 0.0, reverse_max_power = 0.0;  // read; reverse thrust is not modelled
+  JsbsimCurve power_rpm_n1;                    // rows engine RPM, columns N1 -> hp
+  JsbsimCurve itt_n1;                          // rows N1, columns 0 off / 1 running -> deg C
+  JsbsimCurve combustion_efficiency_n1;        // N1 -> efficiency (FGTurboProp's default table if absent)
+  struct Reads {
+    int throttle = -1, throttle_cmd = -1, power_vc = -1;  // power_vc: the EnginePowerVC function's slot
+    int set_running_all = -1;
+  } in;
+  // FGTurboProp's properties (n1, power-hp, itt-c, engtemp-c, ielu_intervent, combustion_efficiency)
+  // and the members it keeps (propulsion/engine[i]/fdmkit/...).
+  struct State {
+    int running = -1;  // propulsion/engine[i]/set-running (FGEngine::Running)
+    int n1 = -1, power_hp = -1, itt_c = -1, engtemp_c = -1, ielu_intervent = -1, combustion_efficiency = -1;
+    int phase = -1, starter = -1, cutoff = -1, fuel_flow_pph = -1, oil_temp_degK = -1, oil_pressure_psi = -1,
+        start_time_s = -1, old_throttle = -1, last_set_running_all = -1;
+  } state;
+};
+
+// The phases of FGTurboProp, as held in JsbsimTurboprop::State::phase.
+enum class JsbTurbopropPhase : int { Off = 0, Run = 1, SpinUp = 2, Start = 3, Trim = 4 };
+
+struct JsbsimTurbopropPropeller {
+  JsbsimTurboprop engine;
+  JsbsimPropeller propeller;
+  int index = 0;
+};
+
 struct JsbsimElectricPropeller {
   JsbsimElectric engine;
   JsbsimPropeller propeller;

@@ -44,7 +44,25 @@ struct JsbsimTurbine {
 // The phases of FGTurbine, as held in JsbsimTurbine::phase.
 enum class JsbTurbinePhase : int { Off = 0, Run = 1, SpinUp = 2, Start = 3, Stall = 4, Seize = 5, Trim = 6 };
 
-enum class JsbEngineKind : std::uint8_t { Turbine, Piston, Electric };
+// A <rocket_engine> (JSBSim's FGRocket). Liquid (no thrust table): the propellant flow is
+// propflowmax (slfuelflowmax + sloxiflowmax) times the throttle, split fuel:oxidiser 1:MxR, and the
+// vacuum thrust Isp times the previous frame's flow. Solid (a thrust_table of the propellant burnt):
+// lit by a throttle of exactly 1, it burns to the end whatever the throttle; the flow is thrust / Isp.
+struct JsbsimRocket {
+  double buildup_s = 0.0, min_throttle = 0.0, max_throttle = 1.0;
+  double prop_flow_max_pps = 0.0;  // fuel plus oxidiser at full throttle, lbs/s
+  JsbsimCurve thrust_table;        // propellant burnt, lbs -> vacuum thrust, lbs; empty: liquid
+  int isp_function = -1;           // an <isp> given as a function: its slot, copied into isp each frame
+  // Settable parameters (propulsion/engine[i]/isp, mixture-ratio, thrust-variation_pct,
+  // total-isp-variation_pct: the variations are fractions, as FGRocket keeps them).
+  int isp = -1, mixture_ratio = -1, thrust_variation = -1, isp_variation = -1;
+  // Outputs and the members FGRocket keeps between frames.
+  int vac_thrust = -1, total_impulse = -1, vac_impulse = -1, oxi_flow_pps = -1;
+  int burn_time = -1, propellant_burnt = -1, fuel_expended = -1, oxidizer_expended = -1, pct_power = -1, flameout = -1;
+  bool solid() const { return !thrust_table.empty(); }
+};
+
+enum class JsbEngineKind : std::uint8_t { Turbine, Piston, Electric, Rocket, Turboprop };
 enum class JsbThrusterKind : std::uint8_t { Direct, Nozzle, Propeller };
 
 // One <engine>: its kind (an index into the per-kind vector), thruster, feeds and common slots.
@@ -54,6 +72,9 @@ struct JsbsimEngine {
   std::string file;                       // the engine file, for messages
   JsbThrusterKind thruster = JsbThrusterKind::Direct;
   double nozzle_area_ft2 = 0.0;
+  // A turbine driving a <propeller>: its index in JsbsimPropulsion::turbine_propellers (JSBSim's
+  // FGTurbine hands its thrust, lbs, to FGPropeller::Calculate as the power in ft lbs/s); -1: none.
+  int turbine_propeller = -1;
   Vec3 location_B = Vec3::Zero();         // the thruster's, from the body reference origin, m
   Mat3 R_BT = Mat3::Identity();           // thruster axes to body axes (JSBSim's FGForce mT)
   std::vector<int> feeds;                 // tank indices
@@ -83,6 +104,9 @@ struct JsbsimPropulsion {
   std::vector<JsbsimTurbine> turbines;
   std::vector<JsbsimPistonPropeller> pistons;     // JsbEngineKind::Piston (its propeller with it)
   std::vector<JsbsimElectricPropeller> electrics;  // JsbEngineKind::Electric
+  std::vector<JsbsimRocket> rockets;               // JsbEngineKind::Rocket
+  std::vector<JsbsimPropeller> turbine_propellers;  // JsbsimEngine::turbine_propeller
+  std::vector<JsbsimTurbopropPropeller> turboprops;  // JsbEngineKind::Turboprop
   std::vector<JsbsimTank> tanks;
   double fuel_density_lbs_per_gal = 6.02;  // FGEngine's, or the last fuel tank's
   // The engines' <function>s (thrust tables ...): tape instructions [fn_begin, fn_end), run each
@@ -92,7 +116,7 @@ struct JsbsimPropulsion {
   // a write as a change from the value last applied, held in the *_applied slot).
   int starter_cmd = -1, cutoff_cmd = -1, set_running = -1;
   int starter_applied = -1, cutoff_applied = -1, set_running_applied = -1;
-  int total_fuel_lbs = -1;
+  int total_fuel_lbs = -1, total_oxidizer_lbs = -1;
   // FGFCS's default engine positions: each frame, before the channels, position = command
   // (throttle, mixture, advance, feather of every <engine>); {command slot, position slot}.
   std::vector<std::array<int, 2>> fcs_copies;

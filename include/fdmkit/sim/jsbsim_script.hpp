@@ -33,7 +33,9 @@ enum class JsbSetType { Value, Delta, Bool };
 // stops the run with an error naming the script's line. Trim: simulation/do_simple_trim, the run
 // trims (analysis/jsbsim_trim.hpp) with the set's value as the mode. Integrator: one of
 // simulation/integrator/* (JsbSet::slot: jsbsim_integrand's number), followed with integrator = jsbsim.
-enum class JsbTarget { Property, Terminate, Ignored, ZeroOnly, Trim, Integrator };
+// WindPsi, WindMagnitude: atmosphere/psiw-rad and wind-mag-fps, set with FGWinds' setters
+// (SetWindPsi, SetWindspeed: model/jsbsim_wind.hpp), which change the steady wind's NED vector.
+enum class JsbTarget { Property, Terminate, Ignored, ZeroOnly, Trim, Integrator, WindPsi, WindMagnitude };
 
 struct JsbSet {
   JsbTarget target = JsbTarget::Property;
