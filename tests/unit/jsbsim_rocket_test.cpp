@@ -48,7 +48,7 @@ TEST(JsbsimRocket, SolidMotorDeliversIspTimesItsPropellantAndBurnsForItsClosedFo
   // Not lit below full throttle: nothing burns.
   f.at("fcs/throttle-pos-norm") = 0.99;
   for (int k = 0; k < 10; ++k) f.frame();
-  EXPECT_EQ(f.at("propulsion/tank[0]/contents-lbs"), 100.0);
+  EXPECT_NEAR(f.at("propulsion/tank[0]/contents-lbs"), 100.0, 1e-9);
   EXPECT_EQ(f.at("propulsion/engine[0]/vacuum-thrust_lbs"), 0.0);
   // Lit at exactly 1; the throttle does not matter afterwards (a solid motor burns to the end).
   f.at("fcs/throttle-pos-norm") = 1.0;
@@ -95,15 +95,15 @@ TEST(JsbsimRocket, SolidMotorDeliversIspTimesItsPropellantAndBurnsForItsClosedFo
 TEST(JsbsimRocket, LiquidRocketThrustIsIspTimesItsFlowUntilTheFuelRunsOut) {
   Frames f("test_liquid_rocket");
   const double dt = f.dt();
-  EXPECT_EQ(f.at("propulsion/total-oxidizer-lbs"), 150.0);
+  EXPECT_NEAR(f.at("propulsion/total-oxidizer-lbs"), 150.0, 1e-9);  // read in kg and back
   EXPECT_NEAR(f.at("propulsion/engine[0]/mixture-ratio"), 1.2, 1e-12);
   // Below the 40 % minimum throttle: no combustion, nothing drawn.
   f.at("fcs/throttle-pos-norm") = 0.3;
   f.frame();
   f.frame();
   EXPECT_EQ(f.at("propulsion/engine[0]/thrust-lbs"), 0.0);
-  EXPECT_EQ(f.at("propulsion/tank[0]/contents-lbs"), 100.0);
-  EXPECT_EQ(f.at("propulsion/tank[1]/contents-lbs"), 150.0);
+  EXPECT_NEAR(f.at("propulsion/tank[0]/contents-lbs"), 100.0, 1e-9);
+  EXPECT_NEAR(f.at("propulsion/tank[1]/contents-lbs"), 150.0, 1e-9);
   // Full throttle: 22 lbs/s of propellant, 10 of fuel and 12 of oxidiser; the thrust follows the flow
   // one frame later (FGRocket's thrust is Isp times the last draw): 260 s * 22 lbs/s = 5720 lbs.
   f.at("fcs/throttle-pos-norm") = 1.0;
