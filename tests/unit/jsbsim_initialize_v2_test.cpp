@@ -2,6 +2,7 @@
 // velocities and attitude rates in each frame the format allows, against hand conversions at
 // points where the frames' axes are known exactly (the equator at longitude 0 and -90 deg).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -92,7 +93,7 @@ TEST(JsbsimInitializeV2, LocalAttitudeRateAddsTheLocalFramesTurning) {
 }
 
 TEST(JsbsimInitializeV2, BadFramesAndMissingPositionNameTheFileLineAndElement) {
-  const fs::path dir = fs::temp_directory_path() / "fdmkit_jsbsim_init_v2";
+  const fs::path dir = fs::temp_directory_path() / ("fdmkit_jsbsim_init_v2_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   auto bad = [&](const std::string& name, const std::string& body, int line, const std::string& fragment) {
     const fs::path p = dir / (name + ".xml");

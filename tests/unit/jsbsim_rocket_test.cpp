@@ -4,6 +4,7 @@
 // is Isp times its propellant flow, the flow splits 1 : MxR between its fuel and oxidiser tanks, and
 // it burns until the first of them is empty. Every expected number is derived from the files by hand.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -143,7 +144,7 @@ TEST(JsbsimRocket, LiquidRocketThrustIsIspTimesItsFlowUntilTheFuelRunsOut) {
 TEST(JsbsimRocket, ARocketWithoutIspNamesTheFileLineAndElement) {
   // The liquid test aircraft copied next to an engine file without <isp> (FGRocket requires it).
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "fdmkit_jsbsim_rocket" / "aircraft" / "no_isp";
+  const fs::path dir = fs::temp_directory_path() / ("fdmkit_jsbsim_rocket_" + std::to_string(::getpid())) / "aircraft" / "no_isp";
   fs::create_directories(dir / "Engines");
   std::ofstream(dir / "Engines" / "test_liquid_rocket.xml") << "<?xml version=\"1.0\"?>\n<rocket_engine name=\"r\">\n"
                                                                "  <slfuelflowmax> 1 </slfuelflowmax>\n</rocket_engine>\n";

@@ -134,5 +134,19 @@ TEST(JsbsimTurboprop, StarterSpinsUpToFifteenPercentThenTheStartRunsItToIdle) {
   EXPECT_GT(f.at("propulsion/engine[0]/fuel-flow-rate-pps"), 0.0);
 }
 
+TEST(JsbsimTurboprop, ATurbineOnAPropellerGivesItsThrustAsThePowerInFootPoundsPerSecond) {
+  // FGTurbine hands its thrust (lbs) to FGPropeller::Calculate as the engine power (ft lbs/s), as
+  // C130's t56 does: at full throttle 10000 "lbs", so C_P rho n^3 D^5 = 10000 ft lbs/s.
+  Frames f("test_turbine_prop");
+  f.at("propulsion/engine[0]/set-running") = 1.0;
+  f.at("fcs/throttle-pos-norm") = 1.0;
+  f.frame();
+  f.frame(true);
+  const double n = std::cbrt(10000.0 / (0.05 * kRho * std::pow(6.0, 5)));
+  EXPECT_NEAR(f.at("propulsion/engine[0]/propeller-rpm"), 60.0 * n, 1e-4 * 60.0 * n);
+  const double thrust = 0.08 * kRho * n * n * std::pow(6.0, 4);
+  EXPECT_NEAR(f.at("propulsion/engine[0]/thrust-lbs"), thrust, 1e-4 * thrust);
+}
+
 }  // namespace
 }  // namespace fdmkit
