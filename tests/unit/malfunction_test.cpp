@@ -35,10 +35,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 const std::string kData = std::string(FDMKIT_SOURCE_DIR) + "/tests/data/";
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using testing::read_text;
 
 // The test turbofan (no aerodynamics) with an elevator of [-20, 15] deg and a 40 deg/s actuator,
 // in the throttle-step scenario (its inputs removed), plus `extra` scenario sections.
@@ -249,38 +246,8 @@ TEST(MalfunctionsCessna, FeatheredPropellerNeitherPullsNorDrags) {
               omega0 * std::exp(-4.0 / kFeatherSpinDown_s), 1e-6 * omega0);
 }
 
-// The constant-speed propeller of tests/unit/piston_propeller_test.cpp (synthetic, not published).
-const char* kConstantSpeed = R"(
-name = "constant speed"
-[mass]
-mass_kg = 1000.0
-ixx_kgm2 = 1000.0
-iyy_kgm2 = 2000.0
-izz_kgm2 = 2500.0
-cg_m = [0.0, 0.0, 0.0]
-[reference]
-wing_area_m2 = 16.0
-span_m = 11.0
-chord_m = 1.5
-aero_reference_point_m = [0.0, 0.0, 0.0]
-[[engine]]
-type = "piston_propeller"
-position_m = [2.0, 0.0, 0.0]
-thrust_axis_body = [1.0, 0.0, 0.0]
-max_power_kw = 150.0
-power_rpm = [1000.0, 2700.0]
-power_frac = [0.4, 1.0]
-altitude_lapse = "none"
-bsfc_lb_per_hp_h = 0.45
-rotor_inertia_kgm2 = 2.5
-[engine.propeller]
-diameter_m = 2.0
-blade_pitch_deg = [15.0, 35.0]
-advance_ratio = [0.0, 1.0]
-ct = [[0.10, 0.00], [0.14, 0.08]]
-cp = [[0.04, 0.02], [0.12, 0.10]]
-governor_rpm = 2400.0
-)";
+// A synthetic constant-speed propeller aircraft, shared with the other propeller tests.
+const std::string kConstantSpeed = read_text(kData + "constant_speed_propeller.toml");
 
 TEST(MalfunctionsPropeller, FailedGovernorLeavesTheFixedPitchBalance) {
   const auto m = compile_aircraft(parse_toml_string(kConstantSpeed, "cs.toml"), "cs.toml");

@@ -15,6 +15,7 @@
 #include "fdmkit/io/aircraft_toml.hpp"
 #include "fdmkit/io/toml_reader.hpp"
 #include "fdmkit/math/units.hpp"
+#include "support/bundled_files.hpp"
 
 namespace fdmkit {
 namespace {
@@ -213,37 +214,8 @@ TEST(PistonPropeller, NegativeFrictionTorqueIsRefused) {
   }
 }
 
-const char* kConstantSpeed = R"(
-name = "constant speed"
-[mass]
-mass_kg = 1000.0
-ixx_kgm2 = 1000.0
-iyy_kgm2 = 2000.0
-izz_kgm2 = 2500.0
-cg_m = [0.0, 0.0, 0.0]
-[reference]
-wing_area_m2 = 16.0
-span_m = 11.0
-chord_m = 1.5
-aero_reference_point_m = [0.0, 0.0, 0.0]
-[[engine]]
-type = "piston_propeller"
-position_m = [2.0, 0.0, 0.0]
-thrust_axis_body = [1.0, 0.0, 0.0]
-max_power_kw = 150.0
-power_rpm = [1000.0, 2700.0]
-power_frac = [0.4, 1.0]
-altitude_lapse = "none"
-bsfc_lb_per_hp_h = 0.45
-rotor_inertia_kgm2 = 2.5
-[engine.propeller]
-diameter_m = 2.0
-blade_pitch_deg = [15.0, 35.0]
-advance_ratio = [0.0, 1.0]
-ct = [[0.10, 0.00], [0.14, 0.08]]
-cp = [[0.04, 0.02], [0.12, 0.10]]
-governor_rpm = 2400.0
-)";
+// A synthetic constant-speed propeller aircraft, shared with the other propeller tests.
+const std::string kConstantSpeed = testing::read_text(std::string(FDMKIT_SOURCE_DIR) + "/tests/data/constant_speed_propeller.toml");
 
 TEST(PistonPropeller, ConstantSpeedSettlesAtTheGovernedSpeed) {
   const auto m = compile_aircraft(parse_toml_string(kConstantSpeed, "cs.toml"), "cs.toml");
